@@ -1,0 +1,108 @@
+// Clustered lighting for the application's fragment shader (paste after #version and your
+// precision statements; it sets highp defaults). Functions:
+//   vec3 clShade(ClSurface s)      lights of this fragment's cluster (GPU-made lists)
+//   vec3 clShadeAll(ClSurface s)   every light, in index order (the brute-force reference)
+//   ClCursor clBegin(vec2 fragCoord, vec3 position); bool clNext(inout ClCursor c)
+//                                  walk the cluster's light indices yourself (c.light)
+#include "common"
+#include "grid"
+#include "lights"
+#include "masks"
+#include "brdf"
+
+uniform highp usampler2D clRecords;
+uniform ivec4 clRecordLayout; // records per row, 0, 0, 0
+uniform mat4 clView;
+
+struct ClCursor {
+  int light;      // current light index (valid after clNext returned true)
+  int count;      // lights in the cluster (may exceed CL_CAPACITY)
+  bool overflow;  // count > CL_CAPACITY: walking the masks instead of the record
+  ivec2 record;   // first texel of the record
+  int k;          // next record slot
+  ivec2 tile;
+  int slice;
+  int group;      // mask walk state
+  uint words;
+  int word;
+  int chan;
+  uvec4 bits;
+};
+
+ClCursor clBegin(vec2 fragCoord, vec3 position) {
+  ClCursor c;
+  c.tile = clTileOfPixel(fragCoord);
+  c.slice = clSliceOfDepth(-(clView * vec4(position, 1.0)).z);
+  int cl = c.tile.x + clGrid.x * (c.tile.y + clGrid.y * c.slice);
+  c.record = ivec2((cl % clRecordLayout.x) * CL_RECORD_TEXELS, cl / clRecordLayout.x);
+  c.count = clCounts.x == 0 ? 0 : int(texelFetch(clRecords, c.record, 0).x);
+  c.overflow = c.count > CL_CAPACITY;
+  c.k = 0;
+  c.light = -1;
+  c.group = -1;
+  c.words = 0u;
+  c.word = 0;
+  c.chan = 4;
+  c.bits = uvec4(0u);
+  return c;
+}
+
+bool clNext(inout ClCursor c) {
+  if (!c.overflow) {
+    if (c.k >= c.count) return false;
+    int u = 1 + (c.k >> 1);
+    uint v = texelFetch(clRecords, c.record + ivec2(u >> 2, 0), 0)[u & 3];
+    c.light = int((c.k & 1) == 0 ? (v & 0xFFFFu) : (v >> 16));
+    c.k++;
+    return true;
+  }
+  // Overflow: the record holds only the first CL_CAPACITY lights, so walk the cluster's
+  // tile AND slice masks (a superset, ascending). Slower, never drops a light.
+  while (true) {
+    if (c.chan < 4) {
+      uint b = c.bits[c.chan];
+      if (b != 0u) {
+        uint lb = clLowestBit(b);
+        c.bits[c.chan] = b ^ lb;
+        c.light = c.word * CL_BITS_PER_TEXEL + c.chan * CL_BITS + clBitIndex(lb);
+        return true;
+      }
+      c.chan++;
+    } else if (c.words != 0u) {
+      uint wb = clLowestBit(c.words);
+      c.words ^= wb;
+      c.word = 32 * c.group + clBitIndex(wb);
+      c.bits = clTileWord(c.tile, c.word) & clSliceWord(c.slice, c.word);
+      c.chan = 0;
+    } else {
+      c.group++;
+      if (c.group >= clCounts.z) return false;
+      c.words = clGroupWords(c.tile, c.slice, c.group);
+    }
+  }
+  return false;
+}
+
+// Light i at surface s. Fetches the light's first texel and tests the range before the other
+// two: most candidates of a list (and nearly all lights of the brute-force loop) end there.
+vec3 clShadeLightIndex(ClSurface s, int i) {
+  ivec2 p = ivec2((i % CL_LIGHTS_PER_ROW) * 3, i / CL_LIGHTS_PER_ROW);
+  vec4 a = texelFetch(clLights, p, 0);
+  vec3 toL = a.xyz - s.position;
+  if (!(dot(toL, toL) < a.w * a.w)) return vec3(0.0);
+  vec4 b = texelFetch(clLights, p + ivec2(1, 0), 0);
+  vec4 c = texelFetch(clLights, p + ivec2(2, 0), 0);
+  return clShadeLight(s, ClLight(a.xyz, a.w, b.xyz, b.w, c.xyz, c.w));
+}
+
+vec3 clShade(ClSurface s) {
+  vec3 sum = vec3(0.0);
+  for (ClCursor c = clBegin(gl_FragCoord.xy, s.position); clNext(c);) sum += clShadeLightIndex(s, c.light);
+  return sum;
+}
+
+vec3 clShadeAll(ClSurface s) {
+  vec3 sum = vec3(0.0);
+  for (int i = 0; i < clCounts.x; i++) sum += clShadeLightIndex(s, i);
+  return sum;
+}

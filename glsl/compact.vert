@@ -1,0 +1,63 @@
+#version 300 es
+// Pass compact: one vertex per cluster, transform feedback. AND the tile and slice masks,
+// walk the set bits in ascending order, keep the lights that pass the cluster box test, and
+// write the record {count, 16-bit indices...}. Ascending order is what makes the clustered
+// image equal the brute-force loop (same additions in the same order).
+//   uint 0 = number of lights in the cluster (may exceed CL_CAPACITY: overflow)
+//   uint 1 + k/2, half k%2 = index k (k < CL_CAPACITY)
+#include "common"
+#include "grid"
+#include "masks"
+#include "tests"
+#include "boundsRecord"
+
+CL_RECORD_OUTPUTS
+
+bool clCandidate(int i, vec4 slopes, vec2 depths) {
+  vec4 sph = clBoundsTexel(i, 0);
+  vec4 sl = clBoundsTexel(i, 2);
+  vec4 apex = vec4(0.0), axis = vec4(0.0);
+  if (sl.z > -1.5) { apex = clBoundsTexel(i, 3); axis = clBoundsTexel(i, 4); }
+  return clLightMeetsCluster(slopes, depths, sph, sl.zw, apex, axis.xyz);
+}
+
+void main() {
+  gl_Position = vec4(0.0, 0.0, 0.0, 1.0);
+  gl_PointSize = 1.0;
+  int c = gl_VertexID;
+  int tiles = clGrid.x * clGrid.y;
+  ivec2 t = ivec2(c % clGrid.x, (c % tiles) / clGrid.x);
+  int s = c / tiles;
+  vec4 slopes = clTileSlopes(t);
+  vec2 depths = clSliceDepthRange(s);
+  uvec4 rec[CL_RECORD_TEXELS];
+  for (int k = 0; k < CL_RECORD_TEXELS; k++) rec[k] = uvec4(0u);
+  uint count = 0u;
+  for (int g = 0; g < clCounts.z; g++) {
+    uint words = clGroupWords(t, s, g);
+    while (words != 0u) {
+      uint wb = clLowestBit(words);
+      words ^= wb;
+      int w = 32 * g + clBitIndex(wb);
+      uvec4 bits = clTileWord(t, w) & clSliceWord(s, w);
+      for (int ch = 0; ch < 4; ch++) {
+        uint b = bits[ch];
+        while (b != 0u) {
+          uint lb = clLowestBit(b);
+          b ^= lb;
+          int i = w * CL_BITS_PER_TEXEL + ch * CL_BITS + clBitIndex(lb);
+          if (clCandidate(i, slopes, depths)) {
+            if (count < uint(CL_CAPACITY)) {
+              int k = int(count);
+              int u = 1 + (k >> 1);
+              rec[u >> 2][u & 3] |= uint(i) << uint(16 * (k & 1));
+            }
+            count++;
+          }
+        }
+      }
+    }
+  }
+  rec[0].x = count;
+  CL_RECORD_WRITE
+}

@@ -1,0 +1,38 @@
+// The cluster grid in float32: the formulas of src/grid.js (the float64 reference), in step.
+uniform ivec4 clGrid;    // tilesX, tilesY, slices, tileSize (pixels)
+uniform vec4 clScreen;   // width, height (pixels), near, far
+uniform vec4 clSlicing;  // sliceNear, sliceScale = (S-1)/log2(far/sliceNear), log2(sliceNear), 0
+uniform vec4 clProj;     // p00, p11, p02, p12 (x_ndc = p00 * x/d - p02, d = -z_view)
+
+// Slice of view depth d. NaN, d < sliceNear -> 0; beyond far -> last slice.
+int clSliceOfDepth(float d) {
+  if (clGrid.z == 1 || !(d >= clSlicing.x)) return 0;
+  float t = floor((log2(d) - clSlicing.z) * clSlicing.y);
+  t = t >= 0.0 ? min(t, float(clGrid.z)) : 0.0; // keeps int() defined for Inf
+  return min(clGrid.z - 1, 1 + int(t));
+}
+
+// View-depth interval [d0, d1) of slice s; d1 < 0 means open (the last slice).
+vec2 clSliceDepthRange(int s) {
+  float d0 = s == 0 ? clScreen.z : exp2(clSlicing.z + float(s - 1) / clSlicing.y);
+  float d1 = s == clGrid.z - 1 ? -1.0 : exp2(clSlicing.z + float(s) / clSlicing.y);
+  return vec2(d0, d1);
+}
+
+float clSlopeX(float px) { return (2.0 * px / clScreen.x - 1.0 + clProj.z) / clProj.x; }
+float clSlopeY(float py) { return (2.0 * py / clScreen.y - 1.0 + clProj.w) / clProj.y; }
+float clPixelX(float s) { return (clProj.x * s - clProj.z + 1.0) * 0.5 * clScreen.x; }
+float clPixelY(float s) { return (clProj.y * s - clProj.w + 1.0) * 0.5 * clScreen.y; }
+
+// Slopes (x0, x1, y0, y1) bounding tile t; the last column/row ends at the viewport edge.
+vec4 clTileSlopes(ivec2 t) {
+  float T = float(clGrid.w);
+  vec2 lo = vec2(t) * T;
+  vec2 hi = min(vec2(t + 1) * T, clScreen.xy);
+  return vec4(clSlopeX(lo.x), clSlopeX(hi.x), clSlopeY(lo.y), clSlopeY(hi.y));
+}
+
+// Tile of a fragment (gl_FragCoord.xy), clamped into the grid.
+ivec2 clTileOfPixel(vec2 p) {
+  return clamp(ivec2(p) / clGrid.w, ivec2(0), clGrid.xy - 1);
+}

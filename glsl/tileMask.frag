@@ -1,0 +1,16 @@
+#version 300 es
+// Tile-mask fragment: keep the light's bit only where its sphere meets the tile's cone
+// (the corners of the projected rectangle usually miss).
+#include "common"
+#include "tests"
+
+flat in vec4 vSphere;
+flat in vec4 vValue;
+flat in ivec2 vBlock;
+out vec4 clMask;
+
+void main() {
+  ivec2 t = ivec2(gl_FragCoord.xy) - vBlock;
+  if (!clSphereMeetsTileCone(t, vSphere)) discard;
+  clMask = vValue;
+}

@@ -1,0 +1,62 @@
+// Pass occupancy: summarise each mask atlas into one bit per non-empty word (R32UI, 32 words per
+// texel), so that compaction and the overflow fallback skip empty words instead of fetching
+// every word of every cluster. With `enabled: false` it keeps 1x1 placeholders and does nothing.
+
+import { buildProgram } from '../src/gl/program.js';
+import { applyFrame, locate, targetSet } from '../src/gl/uniforms.js';
+
+/**
+ * @param {WebGL2RenderingContext} gl
+ * @param {import('./lightBounds.js').PassContext & {enabled: boolean}} ctx
+ */
+export function createOccupancyPass(gl, ctx) {
+  const { res } = ctx;
+  const program = ctx.enabled ? buildProgram(gl, res, {
+    pass: 'occupancy', vert: 'fullscreen.vert', frag: 'occupancy.frag', sources: ctx.sources, defines: ctx.defines,
+  }) : null;
+  const locs = program ? locate(gl, program, ['clSource', 'clOccLayout']) : {};
+  const vao = res.vertexArray();
+  const targets = targetSet(gl, res);
+
+  return {
+    get tileOcc() { return targets.list[0].tex; },
+    get sliceOcc() { return targets.list[1].tex; },
+    /** @param {import('../src/layout.js').Layout} L */
+    resize(L) {
+      targets.release();
+      if (!program) { // placeholders keep the samplers valid
+        for (let k = 0; k < 2; k++) targets.add(gl.R32UI, 1, 1, [0, 0, 0, 0], false);
+        return;
+      }
+      targets.add(gl.R32UI, L.tileOcc.width, L.tileOcc.height, [L.tileMask.perRow, L.tileOcc.perRow, L.tilesX, L.tilesY]);
+      targets.add(gl.R32UI, L.sliceOcc.width, L.sliceOcc.height, [L.sliceMask.perRow, L.sliceOcc.perRow, L.slices, 1]);
+    },
+    /**
+     * @param {import('../src/gl/uniforms.js').FrameUniforms} u
+     * @param {WebGLTexture} tileMask @param {WebGLTexture} sliceMask
+     */
+    run(u, tileMask, sliceMask) {
+      if (!program) return;
+      gl.useProgram(program);
+      applyFrame(gl, locs, u);
+      gl.bindVertexArray(vao);
+      [tileMask, sliceMask].forEach((src, k) => {
+        const t = targets.list[k];
+        gl.bindFramebuffer(gl.FRAMEBUFFER, t.fb);
+        gl.viewport(0, 0, t.w, t.h);
+        gl.activeTexture(gl.TEXTURE0);
+        gl.bindTexture(gl.TEXTURE_2D, src);
+        gl.uniform1i(locs.clSource, 0);
+        gl.uniform4iv(locs.clOccLayout, t.layout);
+        gl.drawArrays(gl.TRIANGLES, 0, 3);
+      });
+      gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+      gl.bindVertexArray(null);
+    },
+    dispose() {
+      targets.release();
+      res.release(program);
+      res.release(vao);
+    },
+  };
+}

@@ -1,0 +1,12 @@
+// Playground dev server: 127.0.0.1, the package name aliased to src/ so the page uses only the
+// public API, exactly as an application would.
+import { fileURLToPath } from 'node:url';
+import { defineConfig } from 'vite';
+
+const root = fileURLToPath(new URL('.', import.meta.url));
+export default defineConfig({
+  root,
+  resolve: { alias: { 'webgl-clustered-lights': fileURLToPath(new URL('../src/index.js', import.meta.url)) } },
+  server: { host: '127.0.0.1', port: 5173, strictPort: false, open: false, fs: { allow: [fileURLToPath(new URL('..', import.meta.url))] } },
+  build: { outDir: fileURLToPath(new URL('../dist-playground', import.meta.url)), emptyOutDir: true },
+});

@@ -1,0 +1,154 @@
+// Light-vs-grid geometry in float64: the reference that glsl/bounds.glsl and glsl/tests.glsl
+// follow line by line (the GPU adds small conservative margins, see there).
+//
+// A light L belongs to cluster C = (tx, ty, s) iff all four hold:
+//   1. rect:   tile (tx, ty) lies in L's projected-sphere tile rectangle (exact bounds,
+//              Mara & McGuire 2013, clipped at the near plane);
+//   2. cone:   L's bounding sphere meets the bounding cone of tile (tx, ty)'s pyramid;
+//   3. slice:  s lies in L's slice range (sphere depth range clipped at near);
+//   4. box:    L's bounding sphere meets the view-space box of C, clipped to the sphere's
+//              depth range; for spots also the cone meets the sphere around that box
+//              (Wronski 2016). Each test is conservative, so no light that reaches a point of
+//              C is ever left out.
+
+import { pixelOfSlopeX, pixelOfSlopeY, sliceDepthRange, sliceOfDepth, tileSlopes } from './grid.js';
+
+/**
+ * A light in view space, as the culling sees it.
+ * @typedef {object} ViewLight
+ * @property {number} cx bounding sphere centre x (view space)
+ * @property {number} cy
+ * @property {number} cz
+ * @property {number} r bounding sphere radius
+ * @property {boolean} spot
+ * @property {number} ax apex (light position) x, spots only
+ * @property {number} ay
+ * @property {number} az
+ * @property {number} range
+ * @property {number} dx cone axis x (unit, view space), spots only
+ * @property {number} dy
+ * @property {number} dz
+ * @property {number} cosOuter
+ * @property {number} sinOuter
+ */
+
+/**
+ * Bounding sphere of a spot light's volume (sphere of `range` cut by a cone of half-angle
+ * `outer` <= 90 deg). For outer <= 45 deg the sphere through apex and rim; otherwise the sphere
+ * around the rim circle. Returns [offset along axis, radius].
+ * @param {number} range @param {number} cosOuter @param {number} sinOuter
+ * @returns {[number, number]}
+ */
+export function spotSphere(range, cosOuter, sinOuter) {
+  if (cosOuter >= Math.SQRT1_2) {
+    const r = range / (2 * cosOuter);
+    return [r, r];
+  }
+  return [range * cosOuter, range * sinOuter];
+}
+
+/**
+ * Extreme slopes u/d over the disk (u, d, r) cut at depth d >= n: exact, including the camera
+ * inside the disk and disks crossing or behind the near line. null when nothing is in front.
+ * @param {number} u lateral centre coordinate @param {number} d centre depth (positive ahead)
+ * @param {number} r radius @param {number} n near depth (> 0)
+ * @returns {[number, number] | null} [min slope, max slope]
+ */
+export function axisSlopeBounds(u, d, r, n) {
+  if (d + r < n) return null;
+  const L2 = u * u + d * d, r2 = r * r;
+  const e = n - d;
+  const h = d - r < n ? Math.sqrt(Math.max(0, r2 - e * e)) : 0; // half chord on the near line
+  if (L2 <= r2) return [(u - h) / n, (u + h) / n]; // eye inside: only the chord bounds it
+  // Tangent points from the eye: T = (t^2 p +- t r p_perp) / L^2, p = (u, d), p_perp = (-d, u).
+  const t = Math.sqrt(L2 - r2);
+  const tt = t * t, tr = t * r;
+  const hiU = (tt * u + tr * d) / L2, hiD = (tt * d - tr * u) / L2; // smaller angle: max slope
+  const loU = (tt * u - tr * d) / L2, loD = (tt * d + tr * u) / L2;
+  const hi = hiD >= n ? hiU / hiD : (u + h) / n;
+  const lo = loD >= n ? loU / loD : (u - h) / n;
+  return [lo, hi];
+}
+
+/**
+ * Tile rectangle and slice range of a light: tests 1 and 3.
+ * @param {import('./grid.js').Grid} g @param {ViewLight} l
+ * @returns {{visible: false} | {visible: true, tx0: number, tx1: number, ty0: number, ty1: number, s0: number, s1: number}}
+ */
+export function lightBounds(g, l) {
+  const d = -l.cz;
+  const bx = axisSlopeBounds(l.cx, d, l.r, g.near);
+  const by = bx && axisSlopeBounds(l.cy, d, l.r, g.near);
+  if (!bx || !by) return { visible: false };
+  const x0 = pixelOfSlopeX(g, bx[0]), x1 = pixelOfSlopeX(g, bx[1]);
+  const y0 = pixelOfSlopeY(g, by[0]), y1 = pixelOfSlopeY(g, by[1]);
+  if (x1 < 0 || x0 > g.width || y1 < 0 || y0 > g.height) return { visible: false };
+  const T = g.tileSize;
+  /** @param {number} v @param {number} n */
+  const clampT = (v, n) => Math.min(n - 1, Math.max(0, Math.floor(v / T)));
+  return {
+    visible: true,
+    tx0: clampT(x0, g.tilesX), tx1: clampT(x1, g.tilesX),
+    ty0: clampT(y0, g.tilesY), ty1: clampT(y1, g.tilesY),
+    s0: sliceOfDepth(g, Math.max(d - l.r, g.near)), s1: sliceOfDepth(g, d + l.r),
+  };
+}
+
+/**
+ * Bounding cone of a tile's pyramid: axis through the tile centre at depth 1, half-angle to
+ * the farthest corner.
+ * @param {import('./grid.js').Grid} g @param {number} tx @param {number} ty
+ * @returns {{ax: number, ay: number, az: number, cosA: number, sinA: number}}
+ */
+export function tileCone(g, tx, ty) {
+  const [sx0, sx1, sy0, sy1] = tileSlopes(g, tx, ty);
+  let ax = (sx0 + sx1) / 2, ay = (sy0 + sy1) / 2, az = -1;
+  const al = Math.hypot(ax, ay, az);
+  ax /= al; ay /= al; az /= al;
+  let cosA = 1;
+  for (const [x, y] of [[sx0, sy0], [sx1, sy0], [sx0, sy1], [sx1, sy1]]) {
+    cosA = Math.min(cosA, (ax * x + ay * y + az * -1) / Math.hypot(x, y, 1));
+  }
+  return { ax, ay, az, cosA, sinA: Math.sqrt(Math.max(0, 1 - cosA * cosA)) };
+}
+
+/**
+ * Test 2: does the sphere meet the cone? (Exact for an infinite cone of half-angle < 90 deg.)
+ * @param {{ax: number, ay: number, az: number, cosA: number, sinA: number}} k
+ * @param {ViewLight} l
+ */
+export function sphereMeetsCone(k, l) {
+  const L = Math.hypot(l.cx, l.cy, l.cz);
+  if (L <= l.r) return true;
+  const sinB = l.r / L, cosB = Math.sqrt(1 - sinB * sinB);
+  const cosC = (k.ax * l.cx + k.ay * l.cy + k.az * l.cz) / L;
+  return cosC >= k.cosA * cosB - k.sinA * sinB;
+}
+
+/**
+ * Test 4: the light against the box of cluster (tx, ty, s), clipped to the sphere's depths.
+ * @param {import('./grid.js').Grid} g @param {number} tx @param {number} ty @param {number} s
+ * @param {ViewLight} l
+ */
+export function lightMeetsCluster(g, tx, ty, s, l) {
+  const dc = -l.cz;
+  const [d0, d1] = sliceDepthRange(g, s);
+  const a = Math.max(d0, dc - l.r), b = Math.min(d1, dc + l.r);
+  if (a > b) return false;
+  const [sx0, sx1, sy0, sy1] = tileSlopes(g, tx, ty);
+  const x0 = Math.min(sx0 * a, sx0 * b), x1 = Math.max(sx1 * a, sx1 * b);
+  const y0 = Math.min(sy0 * a, sy0 * b), y1 = Math.max(sy1 * a, sy1 * b);
+  const z0 = -b, z1 = -a;
+  const ex = Math.max(x0 - l.cx, 0, l.cx - x1);
+  const ey = Math.max(y0 - l.cy, 0, l.cy - y1);
+  const ez = Math.max(z0 - l.cz, 0, l.cz - z1);
+  if (ex * ex + ey * ey + ez * ez > l.r * l.r) return false;
+  if (!l.spot) return true;
+  // Cone against the sphere around the clipped box.
+  const mx = (x0 + x1) / 2 - l.ax, my = (y0 + y1) / 2 - l.ay, mz = (z0 + z1) / 2 - l.az;
+  const rho = Math.hypot(x1 - x0, y1 - y0, z1 - z0) / 2;
+  const v1 = mx * l.dx + my * l.dy + mz * l.dz;
+  const vv = mx * mx + my * my + mz * mz;
+  const closest = l.cosOuter * Math.sqrt(Math.max(0, vv - v1 * v1)) - v1 * l.sinOuter;
+  return !(closest > rho || v1 > rho + l.range || v1 < -rho);
+}

@@ -1,0 +1,371 @@
+// createClusteredLighting: the public object. It owns the light store and the four passes,
+// runs them in update() with no readback and no wait, and hands the forward shader its GLSL
+// chunk and uniforms.
+
+import { mat4 } from 'gl-matrix';
+import * as twgl from 'twgl.js';
+import { sources } from '../glsl/manifest.js';
+import { createCompactPass } from '../passes/compact.js';
+import { createLightBoundsPass } from '../passes/lightBounds.js';
+import { createLightRasterPass } from '../passes/lightRaster.js';
+import { createOccupancyPass } from '../passes/occupancy.js';
+import * as check from './check.js';
+import { CHUNK_TEXTURES, bindChunkUniforms, chunkSource } from './chunk.js';
+import { CapabilityError, StateError } from './errors.js';
+import { fillFrame } from './frame.js';
+import { baseState, restoreState, saveState } from './gl/state.js';
+import { createTracker } from './gl/tracker.js';
+import { copyBufferToTexture, emptyFrameUniforms } from './gl/uniforms.js';
+import { makeGrid, nearFarFromProjection } from './grid.js';
+import { BOUNDS_PER_ROW, LIGHTS_PER_ROW, LIGHT_FLOATS, MAX_LIGHTS, computeLayout, maskFormatInfo, memoryOf } from './layout.js';
+import { createLightStore } from './lightStore.js';
+import { decodeRecords, readBufferAsync } from './readback.js';
+import { maskSelfTest } from './selfTest.js';
+
+/**
+ * Options of createClusteredLighting. Unknown keys are rejected.
+ * @typedef {object} ClusteredLightingOptions
+ * @property {number} [maxLights] capacity of the light store, 1..65536 (default 1024)
+ * @property {number} [tileSize] tile edge in pixels, 1..4096 (default 32)
+ * @property {number} [slices] depth slices, 1..1024 (default 24)
+ * @property {number | null} [sliceNear] view depth where slice 0 ends; null: max(near, far/500) (default null)
+ * @property {number} [maxLightsPerCluster] record capacity, 1..(2*MAX_TRANSFORM_FEEDBACK_INTERLEAVED_COMPONENTS-2): 126 on
+ *   every WebGL2 device (default 126).
+ *   A cluster with more lights is still shaded with all of them (slower mask walk).
+ * @property {'auto' | 'rgba8' | 'float'} [maskFormat] 'auto' picks float if its self-test passes, else rgba8 (default 'auto')
+ * @property {boolean} [occupancy] build per-word occupancy so loops skip empty mask words (default true)
+ * @property {boolean} [checkErrors] debugging: call gl.getError() after every pass and throw naming the pass.
+ *   This waits for the GPU; leave it off outside tests (default false)
+ */
+
+/** @type {Required<ClusteredLightingOptions>} */
+export const DEFAULT_OPTIONS = Object.freeze({
+  maxLights: 1024, tileSize: 32, slices: 24, sliceNear: null, maxLightsPerCluster: 126, maskFormat: 'auto', occupancy: true, checkErrors: false,
+});
+
+/**
+ * Camera of one frame. near/far are read from a standard perspective matrix when omitted; pass
+ * them for infinite-far or reversed-depth projections (far is then the slicing distance: depths
+ * beyond it share the last slice, nothing is culled by it).
+ * @typedef {object} Camera
+ * @property {ArrayLike<number>} view world-to-view matrix (rigid), column-major
+ * @property {ArrayLike<number>} projection perspective projection, column-major, clip w = -z_view
+ * @property {number} [near]
+ * @property {number} [far]
+ */
+
+/** @param {unknown} gl */
+function isWebGL2(gl) {
+  return typeof WebGL2RenderingContext !== 'undefined' && gl instanceof WebGL2RenderingContext;
+}
+
+/**
+ * Create the clustered lighting of one WebGL2 context.
+ * @param {WebGL2RenderingContext} gl
+ * @param {ClusteredLightingOptions} [options]
+ */
+export function createClusteredLighting(gl, options) {
+  if (!isWebGL2(gl)) {
+    throw new TypeError(`gl=${check.show(gl)}, must be a WebGL2RenderingContext (WebGL1 has no transform feedback or integer textures)`);
+  }
+  const o = check.options('createClusteredLighting', options, DEFAULT_OPTIONS);
+  const maxLights = check.int('maxLights', o.maxLights, 1, MAX_LIGHTS);
+  const tileSize = check.int('tileSize', o.tileSize, 1, 4096);
+  const slices = check.int('slices', o.slices, 1, 1024);
+  if (o.sliceNear !== null) check.num('sliceNear', o.sliceNear, 0, Infinity, { minOpen: true });
+  const maxTf = gl.getParameter(gl.MAX_TRANSFORM_FEEDBACK_INTERLEAVED_COMPONENTS);
+  const capacity = check.int('maxLightsPerCluster', o.maxLightsPerCluster, 1, Math.floor(maxTf / 4) * 8 - 2);
+  const wanted = check.oneOf('maskFormat', o.maskFormat, /** @type {const} */ (['auto', 'rgba8', 'float']));
+  const occupancy = check.bool('occupancy', o.occupancy);
+  const checkErrors = check.bool('checkErrors', o.checkErrors);
+  const maxTex = gl.getParameter(gl.MAX_TEXTURE_SIZE);
+
+  const res = createTracker(gl);
+  const u = emptyFrameUniforms();
+  const programCache = new WeakMap();
+  /** @type {Record<string, {ok: boolean, reason: string}>} */ const selfTest = {};
+  /** @type {import('./layout.js').MaskFormat} */ let format = 'rgba8';
+  /** @type {any} */ let passes = null;
+  /** @type {ReturnType<typeof createLightStore>} */ let store;
+  /** @type {import('./layout.js').Layout | null} */ let layout = null;
+  /** @type {{texture: WebGLTexture | null, buffer: WebGLBuffer | null, count: number} | null} */ let gpuLights = null;
+  let size = [0, 0], disposed = false, frames = 0, lastCount = 0;
+  /** @type {import('./grid.js').Grid | null} */ let grid = null;
+  /** @type {Record<string, string | number | boolean>} */ let defines = {};
+
+  /** Choose the mask format (self-test) and build every GL object. */
+  function build() {
+    const snap = saveState(gl);
+    try {
+      baseState(gl);
+      const order = wanted === 'auto' ? /** @type {const} */ (['float', 'rgba8']) : [wanted];
+      for (const f of order) {
+        selfTest[f] = maskSelfTest(gl, res, sources, f);
+        if (selfTest[f].ok) { format = f; break; }
+      }
+      if (!order.some((f) => selfTest[f].ok)) {
+        throw new CapabilityError(`maskFormat=${JSON.stringify(wanted)}: the mask self-test failed (${order.map((f) => `${f}: ${selfTest[f].reason}`).join('; ')})` +
+          (wanted === 'float' ? '; use "rgba8" or "auto"' : ''));
+      }
+      const mask = maskFormatInfo(gl, format);
+      defines = {
+        CL_LIGHTS_PER_ROW: LIGHTS_PER_ROW, CL_BOUNDS_PER_ROW: BOUNDS_PER_ROW, CL_BITS: mask.bits, CL_MASK_FLOAT: mask.float,
+        CL_RECORD_TEXELS: Math.ceil((capacity + 2) / 8), CL_CAPACITY: capacity, CL_OCCUPANCY: occupancy,
+      };
+      const ctx = { res, sources, defines };
+      store = createLightStore(gl, res, maxLights);
+      store.allocate();
+      passes = {
+        bounds: createLightBoundsPass(gl, { ...ctx, maxLights }),
+        raster: createLightRasterPass(gl, { ...ctx, mask }),
+        occupancy: createOccupancyPass(gl, { ...ctx, enabled: occupancy }),
+        compact: createCompactPass(gl, { ...ctx, recordTexels: Number(defines.CL_RECORD_TEXELS) }),
+      };
+    } catch (e) {
+      res.disposeAll();
+      throw e;
+    } finally {
+      restoreState(gl, snap);
+    }
+  }
+
+  /** @param {number} w @param {number} h */
+  function layoutFor(w, h) {
+    return computeLayout({ width: w, height: h, tileSize, slices, maxLights, capacity, mask: maskFormatInfo(gl, format), maxTextureSize: maxTex, maxTfComponents: maxTf });
+  }
+
+  /** checkErrors mode: name the pass that raised a GL error. @param {string} pass */
+  function after(pass) {
+    if (!checkErrors) return;
+    const e = gl.getError();
+    if (e !== gl.NO_ERROR) throw new Error(`GL error 0x${e.toString(16)} after pass ${pass}`);
+  }
+
+  function alive() {
+    if (disposed) throw new StateError('this clustered lighting was disposed; create a new one');
+  }
+
+  build();
+
+  const api = {
+    /** Mask format in use after the self-test: 'float' or 'rgba8'. */
+    get maskFormat() { return format; },
+    /** Light indices a cluster record holds; more lights in a cluster take the (exact, slower) mask walk. */
+    get capacity() { return capacity; },
+    /** Store capacity. */
+    get maxLights() { return maxLights; },
+    /** Lights currently shaded (indices 0 .. lightCount-1). */
+    get lightCount() { return gpuLights ? gpuLights.count : store.count; },
+    set lightCount(n) { api.setLightCount(n); },
+
+    /** @param {number} n lights 0..n-1 are shaded */
+    setLightCount(n) { alive(); store.setCount(n); },
+
+    /**
+     * Set one light. Only changed lights are uploaded at the next update().
+     * @param {number} i index < maxLights @param {import('./lights.js').LightSpec} light
+     */
+    setLight(i, light) { alive(); store.set(check.int('light index', i, 0, maxLights - 1), [light]); },
+
+    /**
+     * Set lights start.. from an array and, when start is 0, make their number the light count.
+     * All are checked before any is written.
+     * @param {import('./lights.js').LightSpec[]} lights @param {number} [start]
+     */
+    setLights(lights, start = 0) {
+      alive();
+      store.set(start, lights);
+      if (start === 0) store.setCount(lights.length);
+    },
+
+    /** @param {number} i @returns {import('./lights.js').LightSpec | null} */
+    getLight(i) { return store.get(i); },
+
+    /**
+     * Lights that live on the GPU: a texture in the store layout (README "GPU lights"), or a
+     * buffer of 12 floats per light copied GPU-side into the store each update. null: back to
+     * the CPU store. No per-light CPU work happens in either case. A texture gets NEAREST
+     * min/mag filters set (texelFetch reads zeros from an incomplete texture).
+     * @param {{texture?: WebGLTexture, buffer?: WebGLBuffer, count: number} | null} src
+     */
+    useGpuLights(src) {
+      alive();
+      if (src === null) { gpuLights = null; store.markAll(); return; }
+      const s = check.options('useGpuLights', src, { texture: undefined, buffer: undefined, count: undefined });
+      if (!!s.texture === !!s.buffer) throw new TypeError('useGpuLights: pass exactly one of texture or buffer');
+      const count = check.int('useGpuLights count', s.count, 0, maxLights);
+      if (s.texture) {
+        // texelFetch needs a complete texture: a single-level RGBA32F texture is complete only with
+        // non-mipmap filtering, so set it here instead of letting a default filter read zeros.
+        const bound = gl.getParameter(gl.TEXTURE_BINDING_2D);
+        gl.bindTexture(gl.TEXTURE_2D, s.texture);
+        gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
+        gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
+        gl.bindTexture(gl.TEXTURE_2D, bound);
+      }
+      gpuLights = { texture: s.texture || null, buffer: s.buffer || null, count };
+    },
+
+    /**
+     * Subtract `origin` from every light position before it reaches the GPU (float32). Render
+     * your geometry relative to the same origin and pass the view matrix of the real camera.
+     * @param {ArrayLike<number>} origin
+     */
+    setOrigin(origin) { alive(); store.setOrigin(origin); },
+    get origin() { return store.origin; },
+
+    /**
+     * Size of the viewport that will be shaded, in pixels (gl_FragCoord units). Cheap to call
+     * every frame: only a new size reallocates the grid-sized targets.
+     * @param {number} width @param {number} height
+     */
+    resize(width, height) {
+      alive();
+      check.int('width', width, 1, maxTex);
+      check.int('height', height, 1, maxTex);
+      if (layout && size[0] === width && size[1] === height) return; // unchanged: nothing to do
+      const L = layoutFor(width, height); // throws before anything changes
+      layout = L;
+      size = [width, height];
+      if (gl.isContextLost()) return;
+      const snap = saveState(gl);
+      try {
+        for (const p of Object.values(passes)) p.resize(L);
+      } finally {
+        restoreState(gl, snap);
+      }
+    },
+
+    /**
+     * Build this frame's cluster lists on the GPU. No readback, no wait.
+     * @param {Camera} camera
+     */
+    update(camera) {
+      alive();
+      const c = check.options('update camera', camera, { view: undefined, projection: undefined, near: undefined, far: undefined });
+      const view = check.vec('camera.view', c.view, 16);
+      const projection = check.vec('camera.projection', c.projection, 16);
+      /** @type {number | undefined} */ let near = c.near;
+      /** @type {number | undefined} */ let far = c.far;
+      if (near === undefined || far === undefined) {
+        const nf = nearFarFromProjection(projection);
+        if (!nf) throw new RangeError('camera: near/far cannot be read from this projection (infinite far, reversed or [0,1] depth?): pass camera.near and camera.far');
+        near = near === undefined ? nf.near : near;
+        far = far === undefined ? nf.far : far;
+      }
+      if (!layout) api.resize(gl.drawingBufferWidth, gl.drawingBufferHeight);
+      const L = /** @type {import('./layout.js').Layout} */ (layout);
+      const g = makeGrid({ width: size[0], height: size[1], tileSize, slices, near: /** @type {number} */ (near), far: /** @type {number} */ (far), sliceNear: o.sliceNear, projection });
+      const rel = mat4.translate(new Float64Array(16), /** @type {any} */ (view), /** @type {any} */ (store.origin));
+      const count = api.lightCount;
+      fillFrame(u, g, L, rel, count);
+      grid = g;
+      lastCount = count;
+      frames++;
+      if (gl.isContextLost()) return;
+      const snap = saveState(gl);
+      try {
+        baseState(gl);
+        gl.activeTexture(gl.TEXTURE0);
+        const lights = lightTexture();
+        if (count === 0) return;
+        after('upload');
+        passes.bounds.run(u, lights, count);
+        after('lightBounds');
+        passes.raster.run(u, passes.bounds.texture, count);
+        after('lightRaster');
+        passes.occupancy.run(u, passes.raster.tileMask, passes.raster.sliceMask);
+        after('occupancy');
+        passes.compact.run(u, g.clusterCount, {
+          tileMask: passes.raster.tileMask, sliceMask: passes.raster.sliceMask,
+          tileOcc: passes.occupancy.tileOcc, sliceOcc: passes.occupancy.sliceOcc, bounds: passes.bounds.texture,
+        });
+        after('compact');
+      } finally {
+        restoreState(gl, snap);
+      }
+    },
+
+    /**
+     * Uniform values of the forward chunk, ready for twgl.setUniforms(programInfo, cl.uniforms).
+     * Valid after update(); read it again after every update() (textures change on resize).
+     */
+    get uniforms() {
+      return {
+        ...u, clLights: gpuLights && gpuLights.texture ? gpuLights.texture : store.texture,
+        clRecords: passes.compact.texture, clTileMask: passes.raster.tileMask, clSliceMask: passes.raster.sliceMask,
+        clTileOcc: passes.occupancy.tileOcc, clSliceOcc: passes.occupancy.sliceOcc,
+      };
+    },
+
+    /**
+     * Without twgl: bind the chunk's 6 textures to units firstUnit.. and set its uniforms on the
+     * program in use. Returns the next free unit.
+     * @param {WebGLProgram} program @param {number} [firstUnit]
+     */
+    bindUniforms(program, firstUnit = 0) {
+      alive();
+      return bindChunkUniforms(gl, program, api.uniforms, programCache, firstUnit);
+    },
+
+    /**
+     * With twgl.js: set the chunk's uniforms and textures on a twgl ProgramInfo (program in use).
+     * @param {twgl.ProgramInfo} programInfo
+     */
+    setUniforms(programInfo) { alive(); twgl.setUniforms(programInfo, api.uniforms); },
+
+    /** GLSL ES 3.00 forward chunk for this configuration (paste after #version and precision). */
+    get glsl() { return chunkSource(sources, defines); },
+
+    /** Names of the chunk's sampler uniforms (for applications that assign units themselves). */
+    textureUniforms: CHUNK_TEXTURES,
+
+    /**
+     * Read this frame's cluster records back, asynchronously (GPU copy + fence + poll).
+     * @returns {Promise<ReturnType<typeof decodeRecords> & {grid: import('./grid.js').Grid, frame: number, lightCount: number}>}
+     */
+    async readClusters() {
+      alive();
+      if (!grid || !layout) throw new StateError('readClusters: call update() first');
+      const g = grid, L = layout, frame = frames, lightCount = lastCount;
+      if (lightCount === 0) return { ...decodeRecords(new Uint32Array(g.clusterCount * L.recordTexels * 4), g.clusterCount, L.recordTexels, capacity), grid: g, frame, lightCount };
+      const words = await readBufferAsync(gl, res, passes.compact.buffer, g.clusterCount * L.recordTexels * 16);
+      return { ...decodeRecords(words, g.clusterCount, L.recordTexels, capacity), grid: g, frame, lightCount };
+    },
+
+    /** What was chosen and what it costs. */
+    get info() {
+      return {
+        maskFormat: format, selfTest: { ...selfTest }, capacity, maxLights, occupancy,
+        grid: layout ? { tilesX: layout.tilesX, tilesY: layout.tilesY, slices, tileSize, clusters: layout.clusters } : null,
+        memory: layout ? memoryOf(layout, maskFormatInfo(gl, format), occupancy) : null,
+        limits: { MAX_TEXTURE_SIZE: maxTex, MAX_TRANSFORM_FEEDBACK_INTERLEAVED_COMPONENTS: maxTf },
+        liveObjects: res.live(),
+      };
+    },
+
+    /** The packed CPU copy of the store (12 floats per light), for references and tests. */
+    get packedLights() { return store.data; },
+
+    /** Delete every GL object this created. Idempotent. */
+    dispose() {
+      if (disposed) return;
+      disposed = true;
+      res.disposeAll();
+    },
+  };
+
+  /** The texture the passes read lights from this frame (uploads or GPU-copies what changed). */
+  function lightTexture() {
+    if (!gpuLights) { store.upload(); return /** @type {WebGLTexture} */ (store.texture); }
+    if (gpuLights.texture) return gpuLights.texture;
+    // Whole rows in one copy, the last partial row in a second: the buffer needs only count lights.
+    const buf = /** @type {WebGLBuffer} */ (gpuLights.buffer), tex = /** @type {WebGLTexture} */ (store.texture);
+    const full = Math.floor(gpuLights.count / LIGHTS_PER_ROW), rest = gpuLights.count - full * LIGHTS_PER_ROW;
+    if (full) copyBufferToTexture(gl, buf, tex, 3 * LIGHTS_PER_ROW, full, gl.RGBA, gl.FLOAT);
+    if (rest) copyBufferToTexture(gl, buf, tex, 3 * rest, 1, gl.RGBA, gl.FLOAT, 0, full, full * LIGHTS_PER_ROW * LIGHT_FLOATS * 4);
+    return tex;
+  }
+
+  return api;
+}

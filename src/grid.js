@@ -1,0 +1,200 @@
+// The cluster grid: the ONE definition of tiles, slices and cluster volumes.
+// glsl/grid.glsl implements the same formulas in float32; the CPU reference culler uses these
+// in float64. Keep the two in step (test/grid.test.js and the GPU-vs-reference tests watch it).
+//
+//   tiles   tilesX = ceil(width / tileSize), tilesY = ceil(height / tileSize); tile (tx, ty)
+//           holds the pixels x in [tx*T, (tx+1)*T), y in [ty*T, (ty+1)*T), y counted from the
+//           bottom like gl_FragCoord.
+//   slices  view depth d = -z_view. Slice 0 is [near, sliceNear); slices 1..S-1 split
+//           [sliceNear, far) exponentially (Olsson et al. 2012):
+//             slice(d) = 0                                                  if d < sliceNear
+//                      = min(S-1, 1 + floor(log2(d / sliceNear) * (S-1) / log2(far / sliceNear)))
+//           The last slice also holds everything beyond far (infinite far planes, far geometry).
+//   cluster index = tx + tilesX * (ty + tilesY * slice)
+
+import * as check from './check.js';
+
+/**
+ * Projection parameters the culling needs. Only perspective projections whose clip w is -z
+ * (OpenGL / gl-matrix convention, any near/far/depth mapping, off-axis allowed) are supported.
+ * @typedef {object} ProjectionParams
+ * @property {number} p00 x scale
+ * @property {number} p11 y scale
+ * @property {number} p02 x offset from z (off-axis frusta)
+ * @property {number} p12 y offset from z
+ */
+
+/**
+ * A resolved grid: everything the passes and the reference need to place a point or a light.
+ * @typedef {object} Grid
+ * @property {number} width viewport width in pixels
+ * @property {number} height viewport height in pixels
+ * @property {number} tileSize tile edge in pixels
+ * @property {number} tilesX
+ * @property {number} tilesY
+ * @property {number} slices
+ * @property {number} near view depth of the near plane (> 0)
+ * @property {number} far slicing far distance (> sliceNear; may be below the projection's far)
+ * @property {number} sliceNear end of slice 0
+ * @property {number} sliceScale (S-1) / log2(far / sliceNear)
+ * @property {number} clusterCount tilesX * tilesY * slices
+ * @property {ProjectionParams} proj
+ */
+
+/**
+ * Read the perspective parameters from a column-major 4x4 projection matrix.
+ * @param {ArrayLike<number>} m
+ * @returns {ProjectionParams}
+ */
+export function projectionParams(m) {
+  check.vec('projection', m, 16);
+  // Row 3 must be (0, 0, -k, 0): w = -k*z. We divide rows 0/1 by k so any k > 0 works.
+  const k = -m[11];
+  if (!(k > 0) || m[3] !== 0 || m[7] !== 0 || m[15] !== 0) {
+    throw new RangeError(`projection=[.. m[3]=${m[3]}, m[7]=${m[7]}, m[11]=${m[11]}, m[15]=${m[15]}], ` +
+      'must be a perspective matrix with clip w = -z (m[3]=m[7]=m[15]=0, m[11]<0); orthographic projections are not supported');
+  }
+  if (m[4] !== 0 || m[1] !== 0 || m[12] !== 0 || m[13] !== 0) {
+    throw new RangeError(`projection=[m[1]=${m[1]}, m[4]=${m[4]}, m[12]=${m[12]}, m[13]=${m[13]}], ` +
+      'must have no skew or translation in x/y (these must be 0)');
+  }
+  if (!(m[0] > 0) || !(m[5] > 0)) {
+    throw new RangeError(`projection m[0]=${m[0]}, m[5]=${m[5]}, must both be > 0`);
+  }
+  return { p00: m[0] / k, p11: m[5] / k, p02: m[8] / k, p12: m[9] / k };
+}
+
+/**
+ * Near and far distances of a standard OpenGL perspective matrix (depth -1..1, finite far).
+ * Returns null where they cannot be read (infinite far, reversed or [0,1] depth): the caller
+ * must then pass near/far explicitly.
+ * @param {ArrayLike<number>} m
+ * @returns {{near: number, far: number} | null}
+ */
+export function nearFarFromProjection(m) {
+  const a = m[10], b = m[14];
+  const near = b / (a - 1), far = b / (a + 1);
+  if (Number.isFinite(near) && Number.isFinite(far) && near > 0 && far > near) return { near, far };
+  return null;
+}
+
+/**
+ * Default end of slice 0 when the caller gives none: far/500, but never before near.
+ * (A tiny near then does not squeeze all slices towards the camera.)
+ * @param {number} near @param {number} far
+ */
+export function defaultSliceNear(near, far) {
+  return Math.min(Math.max(near, far / 500), far);
+}
+
+/**
+ * Build a grid. All numbers are checked; the error names the bad value.
+ * @param {{width: number, height: number, tileSize: number, slices: number, near: number, far: number,
+ *          sliceNear?: number | null, projection: ArrayLike<number>}} p
+ * @returns {Grid}
+ */
+export function makeGrid(p) {
+  const width = check.int('width', p.width, 1, 1 << 16);
+  const height = check.int('height', p.height, 1, 1 << 16);
+  const tileSize = check.int('tileSize', p.tileSize, 1, 4096);
+  const slices = check.int('slices', p.slices, 1, 4096);
+  const near = check.num('near', p.near, 0, Infinity, { minOpen: true });
+  const far = check.num('far', p.far, near, Infinity, { minOpen: true });
+  const sliceNear = p.sliceNear == null ? defaultSliceNear(near, far)
+    : check.num('sliceNear', p.sliceNear, near, far, { maxOpen: true });
+  const proj = projectionParams(p.projection);
+  const tilesX = Math.ceil(width / tileSize), tilesY = Math.ceil(height / tileSize);
+  const ratio = Math.log2(far / sliceNear);
+  return {
+    width, height, tileSize, tilesX, tilesY, slices, near, far, sliceNear,
+    sliceScale: slices > 1 && ratio > 0 ? (slices - 1) / ratio : 0,
+    clusterCount: tilesX * tilesY * slices, proj,
+  };
+}
+
+/**
+ * Slice of a view depth d (= -z_view). NaN and depths before sliceNear give 0.
+ * @param {Grid} g @param {number} d
+ * @returns {number}
+ */
+export function sliceOfDepth(g, d) {
+  if (g.slices === 1 || !(d >= g.sliceNear)) return 0;
+  const t = Math.floor(Math.log2(d / g.sliceNear) * g.sliceScale);
+  return Math.min(g.slices - 1, 1 + Math.max(0, t));
+}
+
+/**
+ * View-depth interval [d0, d1) of slice s: slice 0 starts at near, the last slice ends at +Infinity.
+ * @param {Grid} g @param {number} s
+ * @returns {[number, number]}
+ */
+export function sliceDepthRange(g, s) {
+  const S = g.slices;
+  if (S === 1) return [g.near, Infinity];
+  /** @param {number} k */
+  const at = (k) => g.sliceNear * Math.pow(g.far / g.sliceNear, (k - 1) / (S - 1));
+  const d0 = s === 0 ? g.near : at(s);
+  const d1 = s === S - 1 ? Infinity : at(s + 1);
+  return [d0, d1];
+}
+
+/**
+ * Tile of a pixel position (gl_FragCoord convention), clamped into the grid.
+ * @param {Grid} g @param {number} px @param {number} py
+ * @returns {[number, number]}
+ */
+export function tileOfPixel(g, px, py) {
+  const tx = Math.min(g.tilesX - 1, Math.max(0, Math.floor(px / g.tileSize)));
+  const ty = Math.min(g.tilesY - 1, Math.max(0, Math.floor(py / g.tileSize)));
+  return [tx, ty];
+}
+
+/** @param {Grid} g @param {number} tx @param {number} ty @param {number} s */
+export function clusterIndex(g, tx, ty, s) {
+  return tx + g.tilesX * (ty + g.tilesY * s);
+}
+
+/**
+ * Inverse of clusterIndex.
+ * @param {Grid} g @param {number} c
+ * @returns {[number, number, number]}
+ */
+export function clusterCoords(g, c) {
+  const tx = c % g.tilesX, r = (c - tx) / g.tilesX;
+  const ty = r % g.tilesY;
+  return [tx, ty, (r - ty) / g.tilesY];
+}
+
+/**
+ * View-space slope (x/d) of a pixel x coordinate; likewise slopeOfPixelY. x_ndc = p00*s - p02.
+ * @param {Grid} g @param {number} px
+ */
+export function slopeOfPixelX(g, px) {
+  return ((2 * px) / g.width - 1 + g.proj.p02) / g.proj.p00;
+}
+/** @param {Grid} g @param {number} py */
+export function slopeOfPixelY(g, py) {
+  return ((2 * py) / g.height - 1 + g.proj.p12) / g.proj.p11;
+}
+/** Pixel x of a view-space slope s = x/d (inverse of slopeOfPixelX). @param {Grid} g @param {number} s */
+export function pixelOfSlopeX(g, s) {
+  return (g.proj.p00 * s - g.proj.p02 + 1) * 0.5 * g.width;
+}
+/** @param {Grid} g @param {number} s */
+export function pixelOfSlopeY(g, s) {
+  return (g.proj.p11 * s - g.proj.p12 + 1) * 0.5 * g.height;
+}
+
+/**
+ * Slopes bounding tile (tx, ty): [sx0, sx1, sy0, sy1]. The last tile column/row ends at the
+ * viewport edge, not at a whole tile.
+ * @param {Grid} g @param {number} tx @param {number} ty
+ * @returns {[number, number, number, number]}
+ */
+export function tileSlopes(g, tx, ty) {
+  const T = g.tileSize;
+  return [
+    slopeOfPixelX(g, tx * T), slopeOfPixelX(g, Math.min((tx + 1) * T, g.width)),
+    slopeOfPixelY(g, ty * T), slopeOfPixelY(g, Math.min((ty + 1) * T, g.height)),
+  ];
+}

@@ -1,0 +1,115 @@
+// The light store: a CPU copy of every light in the packed GPU format and the RGBA32F texture
+// the passes read. Only changed lights are uploaded: each texture row remembers the span of
+// lights changed since the last upload, and a frame with no change uploads nothing and costs
+// one comparison.
+
+import * as check from './check.js';
+import { LIGHTS_PER_ROW, LIGHT_FLOATS } from './layout.js';
+import { checkLight, packLight } from './lights.js';
+
+/**
+ * @param {WebGL2RenderingContext} gl @param {import('./gl/tracker.js').Tracker} res
+ * @param {number} maxLights
+ */
+export function createLightStore(gl, res, maxLights) {
+  const rows = Math.ceil(maxLights / LIGHTS_PER_ROW);
+  const data = new Float32Array(rows * LIGHTS_PER_ROW * LIGHT_FLOATS);
+  /** @type {(ReturnType<typeof checkLight> | null)[]} */
+  const specs = new Array(maxLights).fill(null);
+  const lo = new Int32Array(rows).fill(LIGHTS_PER_ROW), hi = new Int32Array(rows).fill(-1);
+  let dirtyRows = 0;
+  let count = 0;
+  /** @type {[number, number, number]} */
+  let origin = [0, 0, 0];
+  /** @type {WebGLTexture | null} */ let texture = null;
+
+  function allocate() {
+    texture = res.texture();
+    gl.bindTexture(gl.TEXTURE_2D, texture);
+    gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA32F, 3 * LIGHTS_PER_ROW, rows);
+    for (const [k, v] of [[gl.TEXTURE_MIN_FILTER, gl.NEAREST], [gl.TEXTURE_MAG_FILTER, gl.NEAREST]]) gl.texParameteri(gl.TEXTURE_2D, k, v);
+    gl.bindTexture(gl.TEXTURE_2D, null);
+    markAll();
+  }
+
+  function markAll() {
+    lo.fill(0); hi.fill(LIGHTS_PER_ROW - 1); dirtyRows = rows;
+  }
+
+  /** @param {number} i */
+  function mark(i) {
+    const r = (i / LIGHTS_PER_ROW) | 0, c = i - r * LIGHTS_PER_ROW;
+    if (hi[r] < 0) dirtyRows++;
+    if (c < lo[r]) lo[r] = c;
+    if (c > hi[r]) hi[r] = c;
+  }
+
+  return {
+    get texture() { return texture; },
+    get count() { return count; },
+    get data() { return data; },
+    get origin() { return origin; },
+    get dirty() { return dirtyRows > 0; },
+    allocate,
+
+    /** @param {number} n */
+    setCount(n) {
+      count = check.int('lightCount', n, 0, maxLights);
+    },
+
+    /** Check every light first, then write: a rejected call changes nothing. @param {number} start @param {import('./lights.js').LightSpec[]} list */
+    set(start, list) {
+      check.int('start index', start, 0, maxLights);
+      if (!Array.isArray(list)) throw new TypeError(`lights=${check.show(list)}, must be an array of light objects`);
+      if (start + list.length > maxLights) {
+        throw new RangeError(`lights ${start}..${start + list.length - 1}: index ${start + list.length - 1} is out of range, ` +
+          `must be < maxLights=${maxLights} (create with a larger maxLights)`);
+      }
+      const checked = list.map((l, k) => checkLight(start + k, l));
+      checked.forEach((l, k) => {
+        const i = start + k;
+        specs[i] = l;
+        packLight(data, i, l, origin);
+        mark(i);
+      });
+    },
+
+    /** @param {number} i */
+    get(i) {
+      check.int('light index', i, 0, maxLights - 1);
+      const l = specs[i];
+      if (!l) return null;
+      /** @type {import('./lights.js').LightSpec} */
+      const out = { type: /** @type {'point' | 'spot'} */ (l.type), position: [...l.position], color: [...l.color], intensity: l.intensity, range: l.range };
+      if (l.type === 'spot') Object.assign(out, { direction: [...l.direction], innerConeAngle: l.inner, outerConeAngle: l.outer });
+      return out;
+    },
+
+    /** @param {ArrayLike<number>} o */
+    setOrigin(o) {
+      const v = check.vec('origin', o, 3);
+      origin = [v[0], v[1], v[2]];
+      specs.forEach((l, i) => { if (l) packLight(data, i, l, origin); });
+      markAll();
+    },
+
+    /** Upload the changed spans of each row. Returns the number of texSubImage2D calls. */
+    upload() {
+      if (dirtyRows === 0) return 0;
+      gl.bindTexture(gl.TEXTURE_2D, texture);
+      let calls = 0;
+      for (let r = 0; r < rows; r++) {
+        if (hi[r] < 0) continue;
+        const n = hi[r] - lo[r] + 1;
+        gl.texSubImage2D(gl.TEXTURE_2D, 0, 3 * lo[r], r, 3 * n, 1, gl.RGBA, gl.FLOAT, data,
+          (r * LIGHTS_PER_ROW + lo[r]) * LIGHT_FLOATS);
+        lo[r] = LIGHTS_PER_ROW; hi[r] = -1;
+        calls++;
+      }
+      dirtyRows = 0;
+      gl.bindTexture(gl.TEXTURE_2D, null);
+      return calls;
+    },
+    markAll,
+  };
+}

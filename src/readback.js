@@ -1,0 +1,67 @@
+// Asynchronous readback for debugging and statistics: a GPU-side copy of the buffer into a
+// scratch buffer, a fence, polling without blocking, then getBufferSubData once the fence has
+// signalled. Never called from update(); never stalls the frame.
+
+import { StateError } from './errors.js';
+
+/**
+ * @param {WebGL2RenderingContext} gl @param {import('./gl/tracker.js').Tracker} res
+ * @param {WebGLBuffer} source @param {number} bytes
+ * @returns {Promise<Uint32Array>}
+ */
+export async function readBufferAsync(gl, res, source, bytes) {
+  const copyRead = gl.getParameter(gl.COPY_READ_BUFFER_BINDING), copyWrite = gl.getParameter(gl.COPY_WRITE_BUFFER_BINDING);
+  const scratch = res.buffer();
+  gl.bindBuffer(gl.COPY_READ_BUFFER, source);
+  gl.bindBuffer(gl.COPY_WRITE_BUFFER, scratch);
+  gl.bufferData(gl.COPY_WRITE_BUFFER, bytes, gl.STREAM_READ);
+  gl.copyBufferSubData(gl.COPY_READ_BUFFER, gl.COPY_WRITE_BUFFER, 0, 0, bytes);
+  gl.bindBuffer(gl.COPY_READ_BUFFER, copyRead);
+  gl.bindBuffer(gl.COPY_WRITE_BUFFER, copyWrite);
+  const sync = gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0);
+  gl.flush();
+  try {
+    for (;;) {
+      if (gl.isContextLost() || !sync) throw new StateError('readback: the WebGL context was lost before the data arrived');
+      const r = gl.clientWaitSync(sync, 0, 0);
+      if (r === gl.WAIT_FAILED) throw new StateError('readback: clientWaitSync failed');
+      if (r === gl.ALREADY_SIGNALED || r === gl.CONDITION_SATISFIED) break;
+      await new Promise((done) => setTimeout(done, 2));
+    }
+    const out = new Uint32Array(bytes / 4);
+    const cr = gl.getParameter(gl.COPY_READ_BUFFER_BINDING);
+    gl.bindBuffer(gl.COPY_READ_BUFFER, scratch);
+    gl.getBufferSubData(gl.COPY_READ_BUFFER, 0, out);
+    gl.bindBuffer(gl.COPY_READ_BUFFER, cr);
+    return out;
+  } finally {
+    if (sync) gl.deleteSync(sync);
+    res.release(scratch);
+  }
+}
+
+/**
+ * Decode cluster records (glsl/compact.vert layout) into counts and index lists.
+ * @param {Uint32Array} words raw buffer @param {number} clusters @param {number} recordTexels @param {number} capacity
+ */
+export function decodeRecords(words, clusters, recordTexels, capacity) {
+  const stride = recordTexels * 4;
+  const counts = new Uint32Array(clusters);
+  /** @type {number[][]} */ const lists = [];
+  let sum = 0, max = 0, overflowed = 0, nonEmpty = 0;
+  for (let c = 0; c < clusters; c++) {
+    const base = c * stride, n = words[base];
+    counts[c] = n;
+    const kept = Math.min(n, capacity), list = new Array(kept);
+    for (let k = 0; k < kept; k++) {
+      const v = words[base + 1 + (k >> 1)];
+      list[k] = k & 1 ? v >>> 16 : v & 0xffff;
+    }
+    lists.push(list);
+    sum += n; if (n > max) max = n; if (n > capacity) overflowed++; if (n) nonEmpty++;
+  }
+  return {
+    counts, lists,
+    stats: { clusters, nonEmpty, lightClusterPairs: sum, meanPerCluster: sum / clusters, meanPerNonEmpty: nonEmpty ? sum / nonEmpty : 0, maxPerCluster: max, overflowed, capacity },
+  };
+}

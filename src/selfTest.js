@@ -1,0 +1,94 @@
+// Start-up self-test: is ONE/ONE blending of distinct powers of two an exact bitwise OR on this
+// device, for this mask format, with quads drawn as two triangles (shared diagonal through
+// texel centres included)? A failing format is never used.
+
+import { buildProgram } from './gl/program.js';
+import { storageTexture, targetFor } from './gl/uniforms.js';
+import { maskFormatInfo } from './layout.js';
+
+/** mulberry32: a small seeded PRNG (the same one bench/plaza.md uses). @param {number} seed */
+export function mulberry32(seed) {
+  let a = seed | 0;
+  return () => {
+    a = (a + 0x6d2b79f5) | 0;
+    let t = Math.imul(a ^ (a >>> 15), 1 | a);
+    t = (t + Math.imul(t ^ (t >>> 7), 61 | t)) ^ t;
+    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
+  };
+}
+
+/**
+ * @param {WebGL2RenderingContext} gl @param {import('./gl/tracker.js').Tracker} res
+ * @param {Record<string, string>} sources @param {import('./layout.js').MaskFormat} format
+ * @returns {{ok: boolean, reason: string}}
+ */
+export function maskSelfTest(gl, res, sources, format) {
+  if (format === 'float' && !(gl.getExtension('EXT_color_buffer_float') && gl.getExtension('EXT_float_blend'))) {
+    return { ok: false, reason: 'EXT_color_buffer_float or EXT_float_blend is missing' };
+  }
+  const info = maskFormatInfo(gl, format);
+  const W = 23, H = 13, n = 4 * info.bits;
+  const rnd = mulberry32(0x5eed + info.bits);
+  const rects = new Float32Array(4 * n);
+  for (let i = 0; i < n; i++) {
+    let x0 = Math.floor(rnd() * W), y0 = Math.floor(rnd() * H);
+    let x1 = x0 + 1 + Math.floor(rnd() * (W - x0)), y1 = y0 + 1 + Math.floor(rnd() * (H - y0));
+    if (i % 4 === 0) { const s = Math.min(W - x0, H - y0); x1 = x0 + s; y1 = y0 + s; } // diagonal through centres
+    if (i % 9 === 0) { x0 = 0; y0 = 0; x1 = W; y1 = H; }
+    rects.set([x0, y0, x1, y1], 4 * i);
+  }
+  const made = [];
+  try {
+    const program = buildProgram(gl, res, {
+      pass: 'selfTest', vert: 'selfTest.vert', frag: 'selfTest.frag', sources,
+      defines: { CL_BITS: info.bits, CL_MASK_FLOAT: info.float },
+    });
+    made.push(program);
+    const rectTex = storageTexture(gl, res, gl.RGBA32F, n, 1);
+    made.push(rectTex);
+    gl.bindTexture(gl.TEXTURE_2D, rectTex);
+    gl.texSubImage2D(gl.TEXTURE_2D, 0, 0, 0, n, 1, gl.RGBA, gl.FLOAT, rects);
+    const target = storageTexture(gl, res, info.internalFormat, W, H);
+    made.push(target);
+    const fb = targetFor(gl, res, target);
+    made.push(fb);
+    const vao = res.vertexArray();
+    made.push(vao);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, fb);
+    if (gl.checkFramebufferStatus(gl.FRAMEBUFFER) !== gl.FRAMEBUFFER_COMPLETE) return { ok: false, reason: `${format} mask target is not renderable` };
+    gl.viewport(0, 0, W, H);
+    gl.clearBufferfv(gl.COLOR, 0, [0, 0, 0, 0]);
+    gl.enable(gl.BLEND);
+    gl.blendEquation(gl.FUNC_ADD);
+    gl.blendFunc(gl.ONE, gl.ONE);
+    gl.useProgram(program);
+    gl.activeTexture(gl.TEXTURE0);
+    gl.bindTexture(gl.TEXTURE_2D, rectTex);
+    gl.uniform1i(gl.getUniformLocation(program, 'clRects'), 0);
+    gl.uniform2f(gl.getUniformLocation(program, 'clTarget'), W, H);
+    gl.bindVertexArray(vao);
+    gl.drawArraysInstanced(gl.TRIANGLE_STRIP, 0, 4, n);
+    gl.bindVertexArray(null);
+    gl.disable(gl.BLEND);
+    const px = info.float ? new Float32Array(W * H * 4) : new Uint8Array(W * H * 4);
+    gl.readPixels(0, 0, W, H, gl.RGBA, info.type, px);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    const err = gl.getError();
+    if (err !== gl.NO_ERROR) return { ok: false, reason: `GL error 0x${err.toString(16)} during the ${format} self-test` };
+    let bad = 0, first = '';
+    for (let y = 0; y < H; y++) for (let x = 0; x < W; x++) {
+      const want = [0, 0, 0, 0];
+      for (let i = 0; i < n; i++) {
+        const r = rects.subarray(4 * i, 4 * i + 4);
+        if (x >= r[0] && x < r[2] && y >= r[1] && y < r[3]) want[Math.floor(i / info.bits)] += 2 ** (i % info.bits);
+      }
+      for (let c = 0; c < 4; c++) {
+        const got = px[4 * (y * W + x) + c];
+        if (got !== want[c]) { bad++; if (!first) first = `texel (${x}, ${y}) channel ${c}: got ${got}, want ${want[c]}`; }
+      }
+    }
+    return bad ? { ok: false, reason: `${bad} wrong mask values, first ${first}` } : { ok: true, reason: '' };
+  } finally {
+    for (const o of made) res.release(o);
+  }
+}

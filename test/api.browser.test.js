@@ -1,0 +1,258 @@
+// The module's contract with the application: no stalls, flat CPU cost, clean state, every
+// object deleted, clear shader errors, GPU-resident lights.
+import { describe, expect, test } from 'vitest';
+import * as twgl from 'twgl.js';
+import { LIGHT_FLOATS, LIGHTS_PER_ROW, ShaderError, StateError, createClusteredLighting } from '../src/index.js';
+import { buildProgram } from '../src/gl/program.js';
+import { createTracker } from '../src/gl/tracker.js';
+import { sources } from '../glsl/manifest.js';
+import { plazaLights, plazaMesh } from '../scenes/plaza.js';
+import { createSceneRenderer, forwardFragment } from '../scenes/renderer.js';
+import { camera, compareImages, countingContext, makeContext, renderPixels } from './helpers/gpu.js';
+
+const W = 64, H = 48;
+const cam = camera({ eye: [0, 12, 40], target: [0, 0, 0], aspect: W / H });
+const CAM = { view: cam.view, projection: cam.projection };
+const SYNC_CALLS = ['readPixels', 'getBufferSubData', 'finish', 'clientWaitSync', 'getSyncParameter', 'getQueryParameter',
+  'getError', 'getShaderParameter', 'getProgramParameter', 'checkFramebufferStatus', 'fenceSync', 'getShaderInfoLog', 'getProgramInfoLog'];
+
+describe('update()', () => {
+  test('issues no readback or sync call', () => {
+    const { gl: raw } = makeContext(W, H);
+    const w = countingContext(raw);
+    const cl = createClusteredLighting(w.gl, { maxLights: 1024 });
+    cl.setLights(plazaLights(1024));
+    cl.resize(W, H);
+    w.reset();
+    cl.update(CAM);
+    cl.update(CAM);
+    const used = [...w.calls.keys()];
+    expect(used.filter((n) => SYNC_CALLS.includes(n))).toEqual([]);
+    expect(used).toContain('drawArraysInstanced'); // it did run the passes
+    expect(raw.getError()).toBe(raw.NO_ERROR);
+    cl.dispose();
+  });
+
+  test('GL calls per frame do not grow with the light count when lights are unchanged', () => {
+    const counts = {};
+    for (const n of [1024, 16384, 65536]) {
+      const { gl: raw } = makeContext(W, H);
+      const w = countingContext(raw);
+      const cl = createClusteredLighting(w.gl, { maxLights: n, maskFormat: 'rgba8' });
+      cl.setLights(plazaLights(n, { range: 0.5 }));
+      cl.resize(W, H);
+      cl.update(CAM); // uploads everything once
+      w.reset();
+      cl.update(CAM);
+      counts[n] = w.total();
+      expect(w.calls.get('texSubImage2D') || 0).toBe(2); // the two GPU-side copies, no light upload
+      // Changing 3 lights in one row uploads one span; in two rows, two.
+      cl.setLight(5, { position: [1, 1, 1], range: 2 });
+      cl.setLight(9, { position: [1, 1, 1], range: 2 });
+      cl.setLight(LIGHTS_PER_ROW + 1, { position: [1, 1, 1], range: 2 });
+      w.reset();
+      cl.update(CAM);
+      expect(w.calls.get('texSubImage2D')).toBe(2 + 2);
+      expect(raw.getError()).toBe(raw.NO_ERROR);
+      cl.dispose();
+    }
+    expect(counts[16384]).toBe(counts[1024]);
+    expect(counts[65536]).toBe(counts[1024]);
+  });
+
+  test('leaves the application GL state as it found it', () => {
+    const { gl } = makeContext(W, H);
+    const cl = createClusteredLighting(gl, { maxLights: 64, checkErrors: true });
+    cl.setLights(plazaLights(64));
+    const fb = gl.createFramebuffer(), tex = gl.createTexture(), vao = gl.createVertexArray(), buf = gl.createBuffer();
+    const prog = twgl.createProgram(gl, ['#version 300 es\nvoid main(){gl_Position=vec4(0);}', '#version 300 es\nprecision highp float;out vec4 o;void main(){o=vec4(1);}']);
+    const sampler = gl.createSampler();
+    gl.bindFramebuffer(gl.FRAMEBUFFER, fb);
+    gl.viewport(1, 2, 3, 4);
+    gl.enable(gl.DEPTH_TEST); gl.enable(gl.CULL_FACE); gl.enable(gl.BLEND); gl.enable(gl.SCISSOR_TEST);
+    gl.blendFunc(gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA);
+    gl.blendEquation(gl.FUNC_SUBTRACT);
+    gl.colorMask(true, false, true, false);
+    gl.useProgram(prog);
+    gl.bindVertexArray(vao);
+    gl.bindBuffer(gl.ARRAY_BUFFER, buf);
+    for (let u = 0; u < 8; u++) { gl.activeTexture(gl.TEXTURE0 + u); gl.bindTexture(gl.TEXTURE_2D, tex); }
+    gl.bindSampler(2, sampler);
+    gl.activeTexture(gl.TEXTURE3);
+    gl.pixelStorei(gl.UNPACK_FLIP_Y_WEBGL, true);
+    gl.pixelStorei(gl.UNPACK_ALIGNMENT, 1);
+    const read = () => ({
+      fb: gl.getParameter(gl.FRAMEBUFFER_BINDING), vp: [...gl.getParameter(gl.VIEWPORT)], depth: gl.isEnabled(gl.DEPTH_TEST),
+      cull: gl.isEnabled(gl.CULL_FACE), blend: gl.isEnabled(gl.BLEND), scissor: gl.isEnabled(gl.SCISSOR_TEST),
+      src: gl.getParameter(gl.BLEND_SRC_RGB), eq: gl.getParameter(gl.BLEND_EQUATION_RGB), mask: [...gl.getParameter(gl.COLOR_WRITEMASK)],
+      prog: gl.getParameter(gl.CURRENT_PROGRAM), vao: gl.getParameter(gl.VERTEX_ARRAY_BINDING), ab: gl.getParameter(gl.ARRAY_BUFFER_BINDING),
+      unit: gl.getParameter(gl.ACTIVE_TEXTURE), flip: gl.getParameter(gl.UNPACK_FLIP_Y_WEBGL), align: gl.getParameter(gl.UNPACK_ALIGNMENT),
+      rd: gl.isEnabled(gl.RASTERIZER_DISCARD), tf: gl.getParameter(gl.TRANSFORM_FEEDBACK_BINDING),
+      textures: Array.from({ length: 8 }, (_, u) => { gl.activeTexture(gl.TEXTURE0 + u); const t = gl.getParameter(gl.TEXTURE_BINDING_2D); return t; }),
+      sampler: gl.getParameter(gl.SAMPLER_BINDING),
+    });
+    const before = read();
+    gl.activeTexture(gl.TEXTURE3);
+    cl.resize(W, H);
+    cl.update(CAM);
+    const after = read();
+    expect(after).toEqual(before);
+    expect(after.textures.every((t) => t === tex)).toBe(true);
+    expect(gl.getError()).toBe(gl.NO_ERROR);
+    cl.dispose();
+  });
+});
+
+describe('dispose()', () => {
+  test('deletes every GL object the module created, once', async () => {
+    const { gl: raw } = makeContext(W, H);
+    const w = countingContext(raw);
+    const cl = createClusteredLighting(w.gl, { maxLights: 300 });
+    cl.setLights(plazaLights(300));
+    cl.resize(W, H);
+    cl.update(CAM);
+    cl.resize(W + 17, H + 5); // reallocates the grid-sized targets
+    cl.update(CAM);
+    await cl.readClusters();
+    const created = {}, deleted = {};
+    for (const [k, v] of w.calls) {
+      const m = /^(create|delete)(Texture|Buffer|Framebuffer|VertexArray|TransformFeedback|Program|Shader|Query)$/.exec(k);
+      if (m) (m[1] === 'create' ? created : deleted)[m[2]] = v;
+    }
+    expect(Object.keys(created).length).toBeGreaterThan(4);
+    const live = cl.info.liveObjects;
+    expect(live).toBeGreaterThan(10);
+    w.reset();
+    cl.dispose();
+    for (const [k, v] of w.calls) {
+      const m = /^delete(\w+)$/.exec(k);
+      if (m) deleted[m[1]] = (deleted[m[1]] || 0) + v;
+    }
+    expect(deleted).toEqual(created);
+    w.reset();
+    cl.dispose(); // idempotent
+    expect(w.total()).toBe(0);
+    expect(() => cl.update(CAM)).toThrow(StateError);
+    expect(raw.getError()).toBe(raw.NO_ERROR);
+  });
+});
+
+describe('shader failures', () => {
+  test('name the pass and file and show the numbered source at the failing line', () => {
+    const { gl } = makeContext(8, 8);
+    const res = createTracker(gl);
+    const broken = { ...sources, 'bad.vert': '#version 300 es\n#include "common"\nvoid main() {\n  gl_Position = vec4(undefinedThing);\n}\n' };
+    let err;
+    try { buildProgram(gl, res, { pass: 'myPass', vert: 'bad.vert', frag: 'discard.frag', sources: broken }); } catch (e) { err = e; }
+    expect(err).toBeInstanceOf(ShaderError);
+    expect(err.pass).toBe('myPass');
+    expect(err.file).toBe('bad.vert');
+    expect(err.message).toMatch(/myPass: vertex shader bad.vert failed to compile at bad.vert:4/);
+    expect(err.message).toMatch(/>>\s+\d+ bad.vert:4\s+\|\s+gl_Position = vec4\(undefinedThing\);/);
+    expect(res.live()).toBe(0); // nothing leaked
+    expect(gl.getError()).toBe(gl.NO_ERROR);
+  });
+});
+
+describe('lights that live on the GPU', () => {
+  test.each(['texture', 'buffer'])('a %s the application fills gives the same lists, with no light upload', async (kind) => {
+    const n = 700; // two rows of the store, the second partial
+    const { gl } = makeContext(W, H);
+    const cpu = createClusteredLighting(gl, { maxLights: 1024, checkErrors: true });
+    cpu.setLights(plazaLights(n));
+    cpu.resize(W, H);
+    cpu.update(CAM);
+    const want = await cpu.readClusters();
+    const packed = cpu.packedLights.slice(0, n * LIGHT_FLOATS);
+    const rows = Math.ceil(n / LIGHTS_PER_ROW);
+    const gpu = createClusteredLighting(gl, { maxLights: 1024, checkErrors: true });
+    gpu.resize(W, H);
+    let src;
+    if (kind === 'texture') {
+      const t = gl.createTexture();
+      gl.bindTexture(gl.TEXTURE_2D, t);
+      const full = new Float32Array(rows * LIGHTS_PER_ROW * LIGHT_FLOATS);
+      full.set(packed);
+      gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA32F, 3 * LIGHTS_PER_ROW, rows, 0, gl.RGBA, gl.FLOAT, full);
+      src = { texture: t, count: n };
+    } else {
+      const b = gl.createBuffer();
+      gl.bindBuffer(gl.ARRAY_BUFFER, b);
+      gl.bufferData(gl.ARRAY_BUFFER, packed, gl.STATIC_DRAW); // exactly n lights, no padding
+      gl.bindBuffer(gl.ARRAY_BUFFER, null);
+      src = { buffer: b, count: n };
+    }
+    gpu.useGpuLights(src);
+    expect(gpu.lightCount).toBe(n);
+    gpu.update(CAM);
+    const got = await gpu.readClusters();
+    expect(Array.from(got.counts)).toEqual(Array.from(want.counts));
+    expect(got.lists).toEqual(want.lists);
+    expect(gl.getError()).toBe(gl.NO_ERROR);
+    cpu.dispose(); gpu.dispose();
+  });
+});
+
+describe('overflow never drops a light', () => {
+  test.each([30, 126])('a cluster with 600 lights (capacity %i) renders like brute force', async (capacity) => {
+    const { gl } = makeContext(W, H);
+    const cl = createClusteredLighting(gl, { maxLights: 1024, maxLightsPerCluster: capacity, checkErrors: true });
+    const lights = [];
+    for (let i = 0; i < 600; i++) {
+      const a = i * 2.39996, rr = 0.3 * Math.sqrt(i / 600);
+      lights.push({ position: [rr * Math.cos(a), 0.3 + 0.002 * i, 20 + rr * Math.sin(a)], range: 6, color: [0.02, 0.015 + (i % 7) * 0.002, 0.01], intensity: 1 });
+    }
+    cl.setLights(lights);
+    cl.resize(W, H);
+    const c = camera({ eye: [0, 4, 30], target: [0, 0, 20], aspect: W / H });
+    cl.update({ view: c.view, projection: c.projection });
+    const stats = (await cl.readClusters()).stats;
+    expect(stats.maxPerCluster).toBeGreaterThanOrEqual(500);
+    expect(stats.overflowed).toBeGreaterThan(0);
+    const r = createSceneRenderer(gl, cl, plazaMesh());
+    const a = renderPixels(gl, r, { viewProj: c.viewProj, eye: c.eye, mode: 0 });
+    const b = renderPixels(gl, r, { viewProj: c.viewProj, eye: c.eye, mode: 1 });
+    const cmp = compareImages(a, b);
+    expect(cmp.litFraction).toBeGreaterThan(0.05);
+    expect(cmp.maxDiff).toBeLessThanOrEqual(1);
+    expect(cmp.identicalFraction).toBeGreaterThanOrEqual(0.9999);
+    expect(gl.getError()).toBe(gl.NO_ERROR);
+    r.dispose(); cl.dispose();
+  });
+});
+
+describe('binding without twgl', () => {
+  test('bindUniforms() on a raw WebGL2 program renders the same image as twgl.setUniforms', () => {
+    const { gl } = makeContext(W, H);
+    const cl = createClusteredLighting(gl, { maxLights: 256, checkErrors: true });
+    cl.setLights(plazaLights(256));
+    cl.resize(W, H);
+    cl.update(CAM);
+    const r = createSceneRenderer(gl, cl, plazaMesh());
+    const viaTwgl = renderPixels(gl, r, { viewProj: cam.viewProj, eye: cam.eye });
+    const raw = {
+      draw(f) {
+        const p = r.programInfo.program;
+        gl.useProgram(p);
+        twgl.setBuffersAndAttributes(gl, r.programInfo, r.vertexArrayInfo);
+        const next = cl.bindUniforms(p, 2);
+        expect(next).toBe(8);
+        gl.uniformMatrix4fv(gl.getUniformLocation(p, 'uViewProj'), false, f.viewProj);
+        gl.uniform3fv(gl.getUniformLocation(p, 'uEye'), f.eye);
+        gl.uniform3fv(gl.getUniformLocation(p, 'uAlbedo'), [0.8, 0.8, 0.8]);
+        gl.uniform1f(gl.getUniformLocation(p, 'uRoughness'), 0.6);
+        gl.uniform1f(gl.getUniformLocation(p, 'uMetallic'), 0);
+        gl.uniform1f(gl.getUniformLocation(p, 'uExposure'), 1);
+        gl.uniform1f(gl.getUniformLocation(p, 'uAlpha'), 1);
+        gl.uniform1i(gl.getUniformLocation(p, 'uMode'), 0);
+        twgl.drawBufferInfo(gl, r.vertexArrayInfo);
+      },
+    };
+    const viaRaw = renderPixels(gl, raw, { viewProj: cam.viewProj, eye: cam.eye });
+    expect(compareImages(viaRaw, viaTwgl).diffPixels).toBe(0);
+    expect(compareImages(viaRaw, viaTwgl).litFraction).toBeGreaterThan(0.2);
+    expect(forwardFragment(cl.glsl)).toContain('clShade(s)');
+    expect(gl.getError()).toBe(gl.NO_ERROR);
+    r.dispose(); cl.dispose();
+  });
+});

@@ -1,0 +1,77 @@
+// Browser-side test helpers: contexts, cameras, rendering to pixels, image comparison.
+import { mat4 } from 'gl-matrix';
+
+/** @type {WebGL2RenderingContext[]} */
+const contexts = [];
+
+/** @param {number} w @param {number} h */
+export function makeContext(w, h) {
+  const canvas = document.createElement('canvas');
+  canvas.width = w; canvas.height = h;
+  const gl = canvas.getContext('webgl2', { antialias: false, depth: true, preserveDrawingBuffer: true });
+  if (!gl) throw new Error('no WebGL2');
+  contexts.push(gl);
+  return { canvas, gl };
+}
+
+/** Lose every context made so far: browsers cap live WebGL contexts (16 in Chromium) and evict the oldest. */
+export function freeContexts() {
+  for (const gl of contexts.splice(0)) gl.getExtension('WEBGL_lose_context')?.loseContext();
+}
+
+/**
+ * @param {{eye: number[], target: number[], up?: number[], fovY?: number, near?: number, far?: number, aspect: number}} c
+ */
+export function camera(c) {
+  const view = mat4.lookAt(mat4.create(), c.eye, c.target, c.up || [0, 1, 0]);
+  const projection = mat4.perspective(mat4.create(), c.fovY ?? Math.PI / 3, c.aspect, c.near ?? 0.1, c.far ?? 200);
+  const viewProj = mat4.multiply(mat4.create(), projection, view);
+  return { view, projection, viewProj, eye: c.eye };
+}
+
+/**
+ * Clear, draw, read back RGBA8 pixels.
+ * @param {WebGL2RenderingContext} gl @param {{draw: (f: any) => void}} renderer @param {any} frame
+ */
+export function renderPixels(gl, renderer, frame) {
+  gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+  gl.viewport(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight);
+  gl.clearColor(0, 0, 0, 1);
+  gl.enable(gl.DEPTH_TEST);
+  gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+  renderer.draw(frame);
+  gl.disable(gl.DEPTH_TEST);
+  const px = new Uint8Array(gl.drawingBufferWidth * gl.drawingBufferHeight * 4);
+  gl.readPixels(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight, gl.RGBA, gl.UNSIGNED_BYTE, px);
+  return px;
+}
+
+/** @param {Uint8Array} a @param {Uint8Array} b */
+export function compareImages(a, b) {
+  let maxDiff = 0, diffPixels = 0, lit = 0;
+  const n = a.length / 4;
+  for (let p = 0; p < n; p++) {
+    let d = 0;
+    for (let c = 0; c < 3; c++) d = Math.max(d, Math.abs(a[4 * p + c] - b[4 * p + c]));
+    if (d) diffPixels++;
+    if (d > maxDiff) maxDiff = d;
+    if (b[4 * p] + b[4 * p + 1] + b[4 * p + 2] > 0) lit++;
+  }
+  return { maxDiff, diffPixels, pixels: n, identicalFraction: 1 - diffPixels / n, litFraction: lit / n };
+}
+
+/**
+ * A WebGL2 context wrapped so that every method call is counted by name.
+ * @param {WebGL2RenderingContext} gl
+ */
+export function countingContext(gl) {
+  /** @type {Map<string, number>} */ const calls = new Map();
+  const proxy = new Proxy(gl, {
+    get(target, prop) {
+      const v = Reflect.get(target, prop, target);
+      if (typeof v !== 'function') return v;
+      return (...args) => { calls.set(String(prop), (calls.get(String(prop)) || 0) + 1); return v.apply(target, args); };
+    },
+  });
+  return { gl: /** @type {WebGL2RenderingContext} */ (proxy), calls, reset: () => calls.clear(), total: () => [...calls.values()].reduce((a, b) => a + b, 0) };
+}
