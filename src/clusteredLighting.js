@@ -5,22 +5,19 @@
 import { mat4 } from 'gl-matrix';
 import * as twgl from 'twgl.js';
 import { sources } from '../glsl/manifest.js';
-import { createCompactPass } from '../passes/compact.js';
-import { createLightBoundsPass } from '../passes/lightBounds.js';
-import { createLightRasterPass } from '../passes/lightRaster.js';
-import { createOccupancyPass } from '../passes/occupancy.js';
 import * as check from './check.js';
 import { CHUNK_TEXTURES, bindChunkUniforms, chunkSource } from './chunk.js';
-import { CapabilityError, StateError } from './errors.js';
+import { StateError } from './errors.js';
 import { fillFrame } from './frame.js';
 import { baseState, restoreState, saveState } from './gl/state.js';
 import { createTracker } from './gl/tracker.js';
 import { copyBufferToTexture, emptyFrameUniforms } from './gl/uniforms.js';
 import { makeGrid, nearFarFromProjection } from './grid.js';
-import { BOUNDS_PER_ROW, LIGHTS_PER_ROW, LIGHT_FLOATS, MAX_LIGHTS, computeLayout, maskFormatInfo, memoryOf } from './layout.js';
+import { LIGHTS_PER_ROW, LIGHT_FLOATS, MAX_LIGHTS, computeLayout, memoryOf } from './layout.js';
 import { createLightStore } from './lightStore.js';
+import { createPipeline } from './pipeline.js';
 import { decodeRecords, readBufferAsync } from './readback.js';
-import { maskSelfTest } from './selfTest.js';
+import { viewLights } from './reference.js';
 
 /**
  * Options of createClusteredLighting. Unknown keys are rejected.
@@ -36,11 +33,15 @@ import { maskSelfTest } from './selfTest.js';
  * @property {boolean} [occupancy] build per-word occupancy so loops skip empty mask words (default true)
  * @property {boolean} [checkErrors] debugging: call gl.getError() after every pass and throw naming the pass.
  *   This waits for the GPU; leave it off outside tests (default false)
+ * @property {boolean} [gpuTimers] time each pass with EXT_disjoint_timer_query_webgl2 where present; results
+ *   arrive frames later in `gpuTimes` (polled, never waited for) (default false)
+ * @property {'gpu' | 'cpu'} [culling] 'gpu': the passes build the lists; 'cpu': the float64 reference culler
+ *   builds them on the CPU and uploads them (the classic approach, for comparison; same shading) (default 'gpu')
  */
 
 /** @type {Required<ClusteredLightingOptions>} */
 export const DEFAULT_OPTIONS = Object.freeze({
-  maxLights: 1024, tileSize: 32, slices: 24, sliceNear: null, maxLightsPerCluster: 126, maskFormat: 'auto', occupancy: true, checkErrors: false,
+  maxLights: 1024, tileSize: 32, slices: 24, sliceNear: null, maxLightsPerCluster: 126, maskFormat: 'auto', occupancy: true, checkErrors: false, gpuTimers: false, culling: 'gpu',
 });
 
 /**
@@ -78,49 +79,29 @@ export function createClusteredLighting(gl, options) {
   const wanted = check.oneOf('maskFormat', o.maskFormat, /** @type {const} */ (['auto', 'rgba8', 'float']));
   const occupancy = check.bool('occupancy', o.occupancy);
   const checkErrors = check.bool('checkErrors', o.checkErrors);
+  const gpuTimers = check.bool('gpuTimers', o.gpuTimers);
+  let culling = check.oneOf('culling', o.culling, /** @type {const} */ (['gpu', 'cpu']));
   const maxTex = gl.getParameter(gl.MAX_TEXTURE_SIZE);
 
   const res = createTracker(gl);
   const u = emptyFrameUniforms();
   const programCache = new WeakMap();
-  /** @type {Record<string, {ok: boolean, reason: string}>} */ const selfTest = {};
-  /** @type {import('./layout.js').MaskFormat} */ let format = 'rgba8';
-  /** @type {any} */ let passes = null;
+  /** @type {ReturnType<typeof createPipeline>} */ let pipe;
   /** @type {ReturnType<typeof createLightStore>} */ let store;
   /** @type {import('./layout.js').Layout | null} */ let layout = null;
   /** @type {{texture: WebGLTexture | null, buffer: WebGLBuffer | null, count: number} | null} */ let gpuLights = null;
   let size = [0, 0], disposed = false, frames = 0, lastCount = 0;
   /** @type {import('./grid.js').Grid | null} */ let grid = null;
-  /** @type {Record<string, string | number | boolean>} */ let defines = {};
+  /** @type {Uint32Array | null} */ let cpuRecordWords = null; // the last frame's records in 'cpu' mode
 
   /** Choose the mask format (self-test) and build every GL object. */
   function build() {
     const snap = saveState(gl);
     try {
       baseState(gl);
-      const order = wanted === 'auto' ? /** @type {const} */ (['float', 'rgba8']) : [wanted];
-      for (const f of order) {
-        selfTest[f] = maskSelfTest(gl, res, sources, f);
-        if (selfTest[f].ok) { format = f; break; }
-      }
-      if (!order.some((f) => selfTest[f].ok)) {
-        throw new CapabilityError(`maskFormat=${JSON.stringify(wanted)}: the mask self-test failed (${order.map((f) => `${f}: ${selfTest[f].reason}`).join('; ')})` +
-          (wanted === 'float' ? '; use "rgba8" or "auto"' : ''));
-      }
-      const mask = maskFormatInfo(gl, format);
-      defines = {
-        CL_LIGHTS_PER_ROW: LIGHTS_PER_ROW, CL_BOUNDS_PER_ROW: BOUNDS_PER_ROW, CL_BITS: mask.bits, CL_MASK_FLOAT: mask.float,
-        CL_RECORD_TEXELS: Math.ceil((capacity + 2) / 8), CL_CAPACITY: capacity, CL_OCCUPANCY: occupancy,
-      };
-      const ctx = { res, sources, defines };
+      pipe = createPipeline(gl, res, { wanted, capacity, occupancy, maxLights, checkErrors, gpuTimers });
       store = createLightStore(gl, res, maxLights);
       store.allocate();
-      passes = {
-        bounds: createLightBoundsPass(gl, { ...ctx, maxLights }),
-        raster: createLightRasterPass(gl, { ...ctx, mask }),
-        occupancy: createOccupancyPass(gl, { ...ctx, enabled: occupancy }),
-        compact: createCompactPass(gl, { ...ctx, recordTexels: Number(defines.CL_RECORD_TEXELS) }),
-      };
     } catch (e) {
       res.disposeAll();
       throw e;
@@ -131,29 +112,36 @@ export function createClusteredLighting(gl, options) {
 
   /** @param {number} w @param {number} h */
   function layoutFor(w, h) {
-    return computeLayout({ width: w, height: h, tileSize, slices, maxLights, capacity, mask: maskFormatInfo(gl, format), maxTextureSize: maxTex, maxTfComponents: maxTf });
-  }
-
-  /** checkErrors mode: name the pass that raised a GL error. @param {string} pass */
-  function after(pass) {
-    if (!checkErrors) return;
-    const e = gl.getError();
-    if (e !== gl.NO_ERROR) throw new Error(`GL error 0x${e.toString(16)} after pass ${pass}`);
+    return computeLayout({ width: w, height: h, tileSize, slices, maxLights, capacity, mask: pipe.mask, maxTextureSize: maxTex, maxTfComponents: maxTf });
   }
 
   function alive() {
     if (disposed) throw new StateError('this clustered lighting was disposed; create a new one');
   }
 
+  /** The texture the passes read lights from this frame (uploads or GPU-copies what changed). */
+  function lightTexture() {
+    if (!gpuLights) { store.upload(); return /** @type {WebGLTexture} */ (store.texture); }
+    if (gpuLights.texture) return gpuLights.texture;
+    // Whole rows in one copy, the last partial row in a second: the buffer needs only count lights.
+    const buf = /** @type {WebGLBuffer} */ (gpuLights.buffer), tex = /** @type {WebGLTexture} */ (store.texture);
+    const full = Math.floor(gpuLights.count / LIGHTS_PER_ROW), rest = gpuLights.count - full * LIGHTS_PER_ROW;
+    if (full) copyBufferToTexture(gl, buf, tex, 3 * LIGHTS_PER_ROW, full, gl.RGBA, gl.FLOAT);
+    if (rest) copyBufferToTexture(gl, buf, tex, 3 * rest, 1, gl.RGBA, gl.FLOAT, 0, full, full * LIGHTS_PER_ROW * LIGHT_FLOATS * 4);
+    return tex;
+  }
+
   build();
 
   const api = {
     /** Mask format in use after the self-test: 'float' or 'rgba8'. */
-    get maskFormat() { return format; },
+    get maskFormat() { return pipe.format; },
     /** Light indices a cluster record holds; more lights in a cluster take the (exact, slower) mask walk. */
     get capacity() { return capacity; },
     /** Store capacity. */
     get maxLights() { return maxLights; },
+    /** 'gpu' or 'cpu' (see the culling option). */
+    get culling() { return culling; },
     /** Lights currently shaded (indices 0 .. lightCount-1). */
     get lightCount() { return gpuLights ? gpuLights.count : store.count; },
     set lightCount(n) { api.setLightCount(n); },
@@ -182,6 +170,17 @@ export function createClusteredLighting(gl, options) {
     getLight(i) { return store.get(i); },
 
     /**
+     * Switch between GPU culling and the CPU reference culler (the classic approach).
+     * @param {'gpu' | 'cpu'} mode
+     */
+    setCulling(mode) {
+      alive();
+      const m = check.oneOf('culling', mode, /** @type {const} */ (['gpu', 'cpu']));
+      if (m === 'cpu' && gpuLights) throw new StateError('culling="cpu" needs the lights on the CPU; call useGpuLights(null) first');
+      culling = m;
+    },
+
+    /**
      * Lights that live on the GPU: a texture in the store layout (README "GPU lights"), or a
      * buffer of 12 floats per light copied GPU-side into the store each update. null: back to
      * the CPU store. No per-light CPU work happens in either case. A texture gets NEAREST
@@ -194,6 +193,7 @@ export function createClusteredLighting(gl, options) {
       const s = check.options('useGpuLights', src, { texture: undefined, buffer: undefined, count: undefined });
       if (!!s.texture === !!s.buffer) throw new TypeError('useGpuLights: pass exactly one of texture or buffer');
       const count = check.int('useGpuLights count', s.count, 0, maxLights);
+      if (culling === 'cpu') throw new StateError('useGpuLights: culling is "cpu", which needs the lights on the CPU; setCulling("gpu") first');
       if (s.texture) {
         // texelFetch needs a complete texture: a single-level RGBA32F texture is complete only with
         // non-mipmap filtering, so set it here instead of letting a default filter read zeros.
@@ -230,7 +230,7 @@ export function createClusteredLighting(gl, options) {
       if (gl.isContextLost()) return;
       const snap = saveState(gl);
       try {
-        for (const p of Object.values(passes)) p.resize(L);
+        pipe.resize(L);
       } finally {
         restoreState(gl, snap);
       }
@@ -267,24 +267,23 @@ export function createClusteredLighting(gl, options) {
       try {
         baseState(gl);
         gl.activeTexture(gl.TEXTURE0);
-        const lights = lightTexture();
-        if (count === 0) return;
-        after('upload');
-        passes.bounds.run(u, lights, count);
-        after('lightBounds');
-        passes.raster.run(u, passes.bounds.texture, count);
-        after('lightRaster');
-        passes.occupancy.run(u, passes.raster.tileMask, passes.raster.sliceMask);
-        after('occupancy');
-        passes.compact.run(u, g.clusterCount, {
-          tileMask: passes.raster.tileMask, sliceMask: passes.raster.sliceMask,
-          tileOcc: passes.occupancy.tileOcc, sliceOcc: passes.occupancy.sliceOcc, bounds: passes.bounds.texture,
-        });
-        after('compact');
+        if (culling === 'cpu') {
+          store.upload(); // the forward pass still reads the light store
+          cpuRecordWords = pipe.runCpu(u, g, viewLights(rel, store.data, count), capacity).records;
+        } else {
+          cpuRecordWords = null;
+          pipe.run(u, g.clusterCount, lightTexture, count);
+        }
       } finally {
         restoreState(gl, snap);
       }
     },
+
+    /**
+     * GPU milliseconds per pass of a recent frame ({frame, upload, lightBounds, lightRaster,
+     * occupancy, compact, total}), or null: gpuTimers off, no timer extension, or no result yet.
+     */
+    get gpuTimes() { return pipe.timers.latest; },
 
     /**
      * Uniform values of the forward chunk, ready for twgl.setUniforms(programInfo, cl.uniforms).
@@ -293,10 +292,16 @@ export function createClusteredLighting(gl, options) {
     get uniforms() {
       return {
         ...u, clLights: gpuLights && gpuLights.texture ? gpuLights.texture : store.texture,
-        clRecords: passes.compact.texture, clTileMask: passes.raster.tileMask, clSliceMask: passes.raster.sliceMask,
-        clTileOcc: passes.occupancy.tileOcc, clSliceOcc: passes.occupancy.sliceOcc,
+        clRecords: pipe.records, clTileMask: pipe.tileMask, clSliceMask: pipe.sliceMask,
+        clTileOcc: pipe.tileOcc, clSliceOcc: pipe.sliceOcc,
       };
     },
+
+    /**
+     * With twgl.js: set the chunk's uniforms and textures on a twgl ProgramInfo (program in use).
+     * @param {twgl.ProgramInfo} programInfo
+     */
+    setUniforms(programInfo) { alive(); twgl.setUniforms(programInfo, api.uniforms); },
 
     /**
      * Without twgl: bind the chunk's 6 textures to units firstUnit.. and set its uniforms on the
@@ -308,14 +313,8 @@ export function createClusteredLighting(gl, options) {
       return bindChunkUniforms(gl, program, api.uniforms, programCache, firstUnit);
     },
 
-    /**
-     * With twgl.js: set the chunk's uniforms and textures on a twgl ProgramInfo (program in use).
-     * @param {twgl.ProgramInfo} programInfo
-     */
-    setUniforms(programInfo) { alive(); twgl.setUniforms(programInfo, api.uniforms); },
-
     /** GLSL ES 3.00 forward chunk for this configuration (paste after #version and precision). */
-    get glsl() { return chunkSource(sources, defines); },
+    get glsl() { return chunkSource(sources, pipe.defines); },
 
     /** Names of the chunk's sampler uniforms (for applications that assign units themselves). */
     textureUniforms: CHUNK_TEXTURES,
@@ -328,17 +327,20 @@ export function createClusteredLighting(gl, options) {
       alive();
       if (!grid || !layout) throw new StateError('readClusters: call update() first');
       const g = grid, L = layout, frame = frames, lightCount = lastCount;
-      if (lightCount === 0) return { ...decodeRecords(new Uint32Array(g.clusterCount * L.recordTexels * 4), g.clusterCount, L.recordTexels, capacity), grid: g, frame, lightCount };
-      const words = await readBufferAsync(gl, res, passes.compact.buffer, g.clusterCount * L.recordTexels * 16);
+      const bytes = g.clusterCount * L.recordTexels * 16;
+      const words = cpuRecordWords ? cpuRecordWords.slice(0, bytes / 4)
+        : lightCount === 0 ? new Uint32Array(bytes / 4)
+          : await readBufferAsync(gl, res, /** @type {WebGLBuffer} */ (pipe.recordsBuffer), bytes);
       return { ...decodeRecords(words, g.clusterCount, L.recordTexels, capacity), grid: g, frame, lightCount };
     },
 
     /** What was chosen and what it costs. */
     get info() {
       return {
-        maskFormat: format, selfTest: { ...selfTest }, capacity, maxLights, occupancy,
+        maskFormat: pipe.format, selfTest: { ...pipe.selfTest }, capacity, maxLights, occupancy, culling,
+        gpuTimers: pipe.timers.available,
         grid: layout ? { tilesX: layout.tilesX, tilesY: layout.tilesY, slices, tileSize, clusters: layout.clusters } : null,
-        memory: layout ? memoryOf(layout, maskFormatInfo(gl, format), occupancy) : null,
+        memory: layout ? memoryOf(layout, pipe.mask, occupancy) : null,
         limits: { MAX_TEXTURE_SIZE: maxTex, MAX_TRANSFORM_FEEDBACK_INTERLEAVED_COMPONENTS: maxTf },
         liveObjects: res.live(),
       };
@@ -354,18 +356,6 @@ export function createClusteredLighting(gl, options) {
       res.disposeAll();
     },
   };
-
-  /** The texture the passes read lights from this frame (uploads or GPU-copies what changed). */
-  function lightTexture() {
-    if (!gpuLights) { store.upload(); return /** @type {WebGLTexture} */ (store.texture); }
-    if (gpuLights.texture) return gpuLights.texture;
-    // Whole rows in one copy, the last partial row in a second: the buffer needs only count lights.
-    const buf = /** @type {WebGLBuffer} */ (gpuLights.buffer), tex = /** @type {WebGLTexture} */ (store.texture);
-    const full = Math.floor(gpuLights.count / LIGHTS_PER_ROW), rest = gpuLights.count - full * LIGHTS_PER_ROW;
-    if (full) copyBufferToTexture(gl, buf, tex, 3 * LIGHTS_PER_ROW, full, gl.RGBA, gl.FLOAT);
-    if (rest) copyBufferToTexture(gl, buf, tex, 3 * rest, 1, gl.RGBA, gl.FLOAT, 0, full, full * LIGHTS_PER_ROW * LIGHT_FLOATS * 4);
-    return tex;
-  }
 
   return api;
 }

@@ -60,8 +60,13 @@ export function decodeRecords(words, clusters, recordTexels, capacity) {
     lists.push(list);
     sum += n; if (n > max) max = n; if (n > capacity) overflowed++; if (n) nonEmpty++;
   }
+  const sorted = counts.filter((n) => n > 0).sort();
+  const p99 = sorted.length ? sorted[Math.min(sorted.length - 1, Math.floor(0.99 * sorted.length))] : 0;
   return {
     counts, lists,
-    stats: { clusters, nonEmpty, lightClusterPairs: sum, meanPerCluster: sum / clusters, meanPerNonEmpty: nonEmpty ? sum / nonEmpty : 0, maxPerCluster: max, overflowed, capacity },
+    stats: {
+      clusters, nonEmpty, lightClusterPairs: sum, meanPerCluster: sum / clusters, meanPerNonEmpty: nonEmpty ? sum / nonEmpty : 0,
+      p99PerNonEmpty: p99, maxPerCluster: max, overflowed, capacity,
+    },
   };
 }

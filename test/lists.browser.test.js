@@ -22,7 +22,9 @@ describe.each([
     cl.update({ view: cam.view, projection: cam.projection });
     expect(gl.getError()).toBe(gl.NO_ERROR);
     const got = await cl.readClusters();
-    const g = makeGrid({ width: s.width, height: s.height, tileSize: s.tileSize, slices: s.slices, near: s.near, far: s.far, projection: cam.projection });
+    // the grid the module used (near/far read from the float32 matrix), rebuilt independently
+    const g = makeGrid({ width: s.width, height: s.height, tileSize: s.tileSize, slices: s.slices, near: got.grid.near, far: got.grid.far, projection: cam.projection });
+    expect(g).toEqual(got.grid);
     const ref = referenceCull(g, viewLights(cam.view, cl.packedLights, s.lights.length));
     const cmp = compareLists(ref, { ...got, capacity: cl.capacity });
     summary.push({ ...opt, seed, lights: s.lights.length, clusters: cmp.clusters, refPairs: cmp.refPairs, extra: cmp.extraPairs, fp: cmp.falsePositiveRatio, cases: Object.keys(s.cases).join(',') });

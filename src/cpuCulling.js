@@ -1,0 +1,65 @@
+// The "cpu" culling mode, the classic approach kept for comparison: the float64 reference culler
+// builds every cluster's record on the CPU each frame and uploads it. Shading is unchanged (the
+// same records texture, the same chunk). When a cluster overflows its record, the CPU also
+// builds the tile and slice masks the shader's fallback walks, so no light is dropped here either.
+
+import { lightBounds, lightMeetsCluster, sphereMeetsCone, tileCone } from './bounds.js';
+import { clusterIndex } from './grid.js';
+
+/**
+ * Records in the GPU layout (glsl/compact.vert), rows padded to the records texture width.
+ * @param {import('./grid.js').Grid} g @param {import('./layout.js').Layout} L
+ * @param {import('./bounds.js').ViewLight[]} lights @param {number} capacity
+ */
+export function cpuRecords(g, L, lights, capacity) {
+  const stride = L.recordTexels * 4;
+  const rows = Math.ceil(g.clusterCount / L.recordsPerRow);
+  const records = new Uint32Array(L.recordWidth * rows * 4);
+  /** @type {(ReturnType<typeof tileCone> | undefined)[]} */ const cones = [];
+  lights.forEach((l, i) => {
+    const b = lightBounds(g, l);
+    if (!b.visible) return;
+    for (let ty = b.ty0; ty <= b.ty1; ty++) for (let tx = b.tx0; tx <= b.tx1; tx++) {
+      const t = tx + g.tilesX * ty;
+      if (!sphereMeetsCone(cones[t] || (cones[t] = tileCone(g, tx, ty)), l)) continue;
+      for (let s = b.s0; s <= b.s1; s++) {
+        if (!lightMeetsCluster(g, tx, ty, s, l)) continue;
+        const o = clusterIndex(g, tx, ty, s) * stride, k = records[o];
+        if (k < capacity) records[o + 1 + (k >> 1)] |= i << (16 * (k & 1));
+        records[o] = k + 1;
+      }
+    }
+  });
+  let overflowed = 0;
+  for (let c = 0; c < g.clusterCount; c++) if (records[c * stride] > capacity) overflowed++;
+  return { records, rows, overflowed };
+}
+
+/**
+ * Tile and slice mask atlases as the lightRaster pass would draw them.
+ * @param {import('./grid.js').Grid} g @param {import('./layout.js').Layout} L
+ * @param {import('./bounds.js').ViewLight[]} lights @param {import('./layout.js').MaskFormatInfo} mask
+ */
+export function cpuMasks(g, L, lights, mask) {
+  /** @param {{width: number, height: number}} a */
+  const make = (a) => (mask.float ? new Float32Array(a.width * a.height * 4) : new Uint8Array(a.width * a.height * 4));
+  const tile = make(L.tileMask), slice = make(L.sliceMask);
+  /** @type {(ReturnType<typeof tileCone> | undefined)[]} */ const cones = [];
+  /** @param {Float32Array | Uint8Array} arr @param {{perRow: number, width: number}} a @param {number} bw @param {number} bh @param {number} w @param {number} x @param {number} y @param {number} ch @param {number} bit */
+  const set = (arr, a, bw, bh, w, x, y, ch, bit) => {
+    const px = (w % a.perRow) * bw + x, py = Math.floor(w / a.perRow) * bh + y;
+    const o = (py * a.width + px) * 4 + ch;
+    if (mask.float) arr[o] += 2 ** bit; else arr[o] |= 1 << bit;
+  };
+  lights.forEach((l, i) => {
+    const b = lightBounds(g, l);
+    if (!b.visible) return;
+    const w = Math.floor(i / L.bitsPerTexel), r = i - w * L.bitsPerTexel, ch = Math.floor(r / mask.bits), bit = r - ch * mask.bits;
+    for (let s = b.s0; s <= b.s1; s++) set(slice, L.sliceMask, L.slices, 1, w, s, 0, ch, bit);
+    for (let ty = b.ty0; ty <= b.ty1; ty++) for (let tx = b.tx0; tx <= b.tx1; tx++) {
+      const t = tx + g.tilesX * ty;
+      if (sphereMeetsCone(cones[t] || (cones[t] = tileCone(g, tx, ty)), l)) set(tile, L.tileMask, L.tilesX, L.tilesY, w, tx, ty, ch, bit);
+    }
+  });
+  return { tile, slice };
+}

@@ -1,0 +1,75 @@
+// The "cpu" culling mode (the classic approach, kept for comparison) and the per-pass GPU timers.
+import { describe, expect, test } from 'vitest';
+import { compareLists, createClusteredLighting, referenceCull, viewLights, StateError } from '../src/index.js';
+import { plazaLights, plazaMesh } from '../scenes/plaza.js';
+import { createSceneRenderer } from '../scenes/renderer.js';
+import { camera, compareImages, makeContext, renderPixels } from './helpers/gpu.js';
+
+const W = 64, H = 48;
+
+describe('culling "cpu"', () => {
+  test.each([
+    ['plaza 2048 lights', plazaLights(2048), camera({ eye: [0, 12, 40], target: [0, 0, 0], aspect: W / H })],
+    ['600 lights in one cluster (overflow)', Array.from({ length: 600 }, (_, i) => ({
+      position: [0.3 * Math.sqrt(i / 600) * Math.cos(i * 2.4), 0.3 + 0.002 * i, 20 + 0.3 * Math.sqrt(i / 600) * Math.sin(i * 2.4)],
+      range: 6, color: [0.02, 0.02, 0.01] })), camera({ eye: [0, 4, 30], target: [0, 0, 20], aspect: W / H })],
+  ])('%s: same records as the reference, same image as GPU culling and brute force', async (_, lights, cam) => {
+    const { gl } = makeContext(W, H);
+    const cl = createClusteredLighting(gl, { maxLights: 2048, tileSize: 16, slices: 16, maxLightsPerCluster: 30, checkErrors: true });
+    cl.setLights(lights);
+    cl.resize(W, H);
+    const r = createSceneRenderer(gl, cl, plazaMesh());
+    cl.update({ view: cam.view, projection: cam.projection });
+    const gpuImage = renderPixels(gl, r, { viewProj: cam.viewProj, eye: cam.eye, mode: 0 });
+    const brute = renderPixels(gl, r, { viewProj: cam.viewProj, eye: cam.eye, mode: 1 });
+    cl.setCulling('cpu');
+    cl.update({ view: cam.view, projection: cam.projection });
+    const cpuImage = renderPixels(gl, r, { viewProj: cam.viewProj, eye: cam.eye, mode: 0 });
+    const got = await cl.readClusters();
+    const ref = referenceCull(got.grid, viewLights(cam.view, cl.packedLights, lights.length));
+    const cmp = compareLists(ref, { ...got, capacity: cl.capacity });
+    expect(cmp.falseNegatives).toBe(0);
+    expect(cmp.extraPairs).toBe(0);
+    expect(compareImages(cpuImage, gpuImage).diffPixels).toBe(0);
+    expect(compareImages(cpuImage, brute).diffPixels).toBe(0);
+    expect(compareImages(cpuImage, brute).litFraction).toBeGreaterThan(0.05);
+    expect(gl.getError()).toBe(gl.NO_ERROR);
+    r.dispose(); cl.dispose();
+  });
+
+  test('refuses GPU-resident lights, by name', () => {
+    const { gl } = makeContext(8, 8);
+    const cl = createClusteredLighting(gl, { maxLights: 8, culling: 'cpu' });
+    expect(() => cl.useGpuLights({ buffer: gl.createBuffer(), count: 1 })).toThrow(StateError);
+    expect(() => cl.setCulling(/** @type {any} */ ('fast'))).toThrow('culling="fast", must be one of "gpu", "cpu"');
+    cl.dispose();
+  });
+});
+
+describe('gpuTimers', () => {
+  test('per-pass GPU milliseconds arrive frames later without a wait (where the extension exists)', async () => {
+    const { gl } = makeContext(W, H);
+    const cl = createClusteredLighting(gl, { maxLights: 1024, gpuTimers: true, checkErrors: true });
+    cl.setLights(plazaLights(1024));
+    cl.resize(W, H);
+    const cam = camera({ eye: [0, 12, 40], target: [0, 0, 0], aspect: W / H });
+    const hasExt = !!gl.getExtension('EXT_disjoint_timer_query_webgl2');
+    expect(cl.info.gpuTimers).toBe(hasExt);
+    const px = new Uint8Array(4);
+    for (let f = 0; f < 40 && !cl.gpuTimes; f++) {
+      cl.update({ view: cam.view, projection: cam.projection });
+      gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
+      await new Promise((r) => setTimeout(r, 20));
+    }
+    if (!hasExt) { expect(cl.gpuTimes).toBeNull(); return; }
+    const t = cl.gpuTimes;
+    expect(t).not.toBeNull();
+    for (const k of ['upload', 'lightBounds', 'lightRaster', 'occupancy', 'compact', 'total']) {
+      expect(typeof t[k]).toBe('number');
+      expect(t[k]).toBeGreaterThanOrEqual(0);
+    }
+    expect(t.total).toBeCloseTo(t.upload + t.lightBounds + t.lightRaster + t.occupancy + t.compact, 6);
+    expect(gl.getError()).toBe(gl.NO_ERROR);
+    cl.dispose();
+  });
+});
