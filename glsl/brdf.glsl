@@ -16,6 +16,9 @@ struct ClSurface {
   float metallic;
 };
 
+// GGX + Lambert for unit light direction l and irradiance scale `atten` (falloff * spot).
+vec3 clBrdf(ClSurface s, vec3 l, vec3 radiance, float atten);
+
 vec3 clShadeLight(ClSurface s, ClLight L) {
   vec3 toL = L.position - s.position;
   float d2 = dot(toL, toL);
@@ -31,6 +34,26 @@ vec3 clShadeLight(ClSurface s, ClLight L) {
     if (k <= 0.0) return vec3(0.0);
     atten *= k * k;
   }
+  return clBrdf(s, l, L.radiance, atten);
+}
+
+// The physically based reference of the benchmark: the same light without the range window,
+// pure inverse-square falloff I / max(d^2, CL_MIN_D2) at any distance.
+vec3 clShadeLightPhysical(ClSurface s, ClLight L) {
+  vec3 toL = L.position - s.position;
+  float d2 = dot(toL, toL);
+  float atten = 1.0 / max(d2, CL_MIN_D2);
+  vec3 l = toL * inversesqrt(max(d2, 1.0e-30));
+  if (L.cosOuter > -1.5) {
+    float cd = dot(-l, L.direction);
+    float k = clamp((cd - L.cosOuter) / max(L.cosInner - L.cosOuter, 1.0e-4), 0.0, 1.0);
+    if (k <= 0.0) return vec3(0.0);
+    atten *= k * k;
+  }
+  return clBrdf(s, l, L.radiance, atten);
+}
+
+vec3 clBrdf(ClSurface s, vec3 l, vec3 radiance, float atten) {
   float NdotL = dot(s.normal, l);
   if (NdotL <= 0.0) return vec3(0.0);
   vec3 h = normalize(l + s.viewDir);
@@ -47,5 +70,5 @@ vec3 clShadeLight(ClSurface s, ClLight L) {
   vec3 F0 = mix(vec3(0.04), s.albedo, s.metallic);
   vec3 F = F0 + (1.0 - F0) * pow(1.0 - VdotH, 5.0);
   vec3 diffuse = (1.0 - F) * (1.0 - s.metallic) * s.albedo / CL_PI;
-  return (diffuse + D * V * F) * L.radiance * (atten * NdotL);
+  return (diffuse + D * V * F) * radiance * (atten * NdotL);
 }

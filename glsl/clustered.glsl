@@ -2,6 +2,7 @@
 // precision statements; it sets highp defaults). Functions:
 //   vec3 clShade(ClSurface s)      lights of this fragment's cluster (GPU-made lists)
 //   vec3 clShadeAll(ClSurface s)   every light, in index order (the brute-force reference)
+//   vec3 clShadeAllPhysical(ClSurface s)  every light, inverse-square, no range (the physical reference)
 //   ClCursor clBegin(vec2 fragCoord, vec3 position); bool clNext(inout ClCursor c)
 //                                  walk the cluster's light indices yourself (c.light)
 #include "common"
@@ -104,5 +105,12 @@ vec3 clShade(ClSurface s) {
 vec3 clShadeAll(ClSurface s) {
   vec3 sum = vec3(0.0);
   for (int i = 0; i < clCounts.x; i++) sum += clShadeLightIndex(s, i);
+  return sum;
+}
+
+// Every light with inverse-square falloff and no range: what the range cut-off approximates.
+vec3 clShadeAllPhysical(ClSurface s) {
+  vec3 sum = vec3(0.0);
+  for (int i = 0; i < clCounts.x; i++) sum += clShadeLightPhysical(s, clFetchLight(i));
   return sum;
 }
