@@ -32,8 +32,14 @@ struct ClCursor {
 
 ClCursor clBegin(vec2 fragCoord, vec3 position) {
   ClCursor c;
-  c.tile = clTileOfPixel(fragCoord);
-  c.slice = clSliceOfDepth(-(clView * vec4(position, 1.0)).z);
+  vec3 v = (clView * vec4(position, 1.0)).xyz;
+  float d = -v.z;
+  // The tile of the shaded point's own projection, not of the pixel: one point then decides
+  // tile and slice, even where interpolation drifts from the pixel centre (huge clipped
+  // triangles on very large viewports). Normally the two agree to a fraction of a pixel.
+  vec2 p = d > 0.0 ? vec2(clPixelX(v.x / d), clPixelY(v.y / d)) : fragCoord;
+  c.tile = clTileOfPixel(clamp(p, vec2(0.0), clScreen.xy - 0.5)); // clamp first: int() of a huge float is undefined
+  c.slice = clSliceOfDepth(d);
   int cl = c.tile.x + clGrid.x * (c.tile.y + clGrid.y * c.slice);
   c.record = ivec2((cl % clRecordLayout.x) * CL_RECORD_TEXELS, cl / clRecordLayout.x);
   c.count = clCounts.x == 0 ? 0 : int(texelFetch(clRecords, c.record, 0).x);

@@ -11,38 +11,17 @@ import { StateError } from './errors.js';
 import { fillFrame } from './frame.js';
 import { baseState, restoreState, saveState } from './gl/state.js';
 import { createTracker } from './gl/tracker.js';
-import { copyBufferToTexture, emptyFrameUniforms } from './gl/uniforms.js';
+import { emptyFrameUniforms } from './gl/uniforms.js';
+import { buildProgram } from './gl/program.js';
+import { checkGpuLights, copyGpuLights } from './gpuLights.js';
+import { watchContext } from './contextLoss.js';
 import { makeGrid, nearFarFromProjection } from './grid.js';
-import { LIGHTS_PER_ROW, LIGHT_FLOATS, MAX_LIGHTS, computeLayout, memoryOf } from './layout.js';
+import { BOUNDS_FLOATS, computeLayout, memoryOf } from './layout.js';
+import { parseOptions } from './options.js';
 import { createLightStore } from './lightStore.js';
 import { createPipeline } from './pipeline.js';
 import { decodeRecords, readBufferAsync } from './readback.js';
 import { viewLights } from './reference.js';
-
-/**
- * Options of createClusteredLighting. Unknown keys are rejected.
- * @typedef {object} ClusteredLightingOptions
- * @property {number} [maxLights] capacity of the light store, 1..65536 (default 1024)
- * @property {number} [tileSize] tile edge in pixels, 1..4096 (default 32)
- * @property {number} [slices] depth slices, 1..1024 (default 24)
- * @property {number | null} [sliceNear] view depth where slice 0 ends; null: max(near, far/500) (default null)
- * @property {number} [maxLightsPerCluster] record capacity, 1..(2*MAX_TRANSFORM_FEEDBACK_INTERLEAVED_COMPONENTS-2): 126 on
- *   every WebGL2 device (default 126).
- *   A cluster with more lights is still shaded with all of them (slower mask walk).
- * @property {'auto' | 'rgba8' | 'float'} [maskFormat] 'auto' picks float if its self-test passes, else rgba8 (default 'auto')
- * @property {boolean} [occupancy] build per-word occupancy so loops skip empty mask words (default true)
- * @property {boolean} [checkErrors] debugging: call gl.getError() after every pass and throw naming the pass.
- *   This waits for the GPU; leave it off outside tests (default false)
- * @property {boolean} [gpuTimers] time each pass with EXT_disjoint_timer_query_webgl2 where present; results
- *   arrive frames later in `gpuTimes` (polled, never waited for) (default false)
- * @property {'gpu' | 'cpu'} [culling] 'gpu': the passes build the lists; 'cpu': the float64 reference culler
- *   builds them on the CPU and uploads them (the classic approach, for comparison; same shading) (default 'gpu')
- */
-
-/** @type {Required<ClusteredLightingOptions>} */
-export const DEFAULT_OPTIONS = Object.freeze({
-  maxLights: 1024, tileSize: 32, slices: 24, sliceNear: null, maxLightsPerCluster: 126, maskFormat: 'auto', occupancy: true, checkErrors: false, gpuTimers: false, culling: 'gpu',
-});
 
 /**
  * Camera of one frame. near/far are read from a standard perspective matrix when omitted; pass
@@ -63,31 +42,25 @@ function isWebGL2(gl) {
 /**
  * Create the clustered lighting of one WebGL2 context.
  * @param {WebGL2RenderingContext} gl
- * @param {ClusteredLightingOptions} [options]
+ * @param {import('./options.js').ClusteredLightingOptions} [options]
  */
 export function createClusteredLighting(gl, options) {
   if (!isWebGL2(gl)) {
     throw new TypeError(`gl=${check.show(gl)}, must be a WebGL2RenderingContext (WebGL1 has no transform feedback or integer textures)`);
   }
-  const o = check.options('createClusteredLighting', options, DEFAULT_OPTIONS);
-  const maxLights = check.int('maxLights', o.maxLights, 1, MAX_LIGHTS);
-  const tileSize = check.int('tileSize', o.tileSize, 1, 4096);
-  const slices = check.int('slices', o.slices, 1, 1024);
-  if (o.sliceNear !== null) check.num('sliceNear', o.sliceNear, 0, Infinity, { minOpen: true });
   const maxTf = gl.getParameter(gl.MAX_TRANSFORM_FEEDBACK_INTERLEAVED_COMPONENTS);
-  const capacity = check.int('maxLightsPerCluster', o.maxLightsPerCluster, 1, Math.floor(maxTf / 4) * 8 - 2);
-  const wanted = check.oneOf('maskFormat', o.maskFormat, /** @type {const} */ (['auto', 'rgba8', 'float']));
-  const occupancy = check.bool('occupancy', o.occupancy);
-  const checkErrors = check.bool('checkErrors', o.checkErrors);
-  const gpuTimers = check.bool('gpuTimers', o.gpuTimers);
-  let culling = check.oneOf('culling', o.culling, /** @type {const} */ (['gpu', 'cpu']));
   const maxTex = gl.getParameter(gl.MAX_TEXTURE_SIZE);
+  const o = parseOptions(options, maxTf);
+  const { maxLights, tileSize, slices, capacity, occupancy, checkErrors, gpuTimers } = o;
+  const wanted = o.maskFormat;
+  let culling = o.culling;
 
   const res = createTracker(gl);
   const u = emptyFrameUniforms();
   const programCache = new WeakMap();
   /** @type {ReturnType<typeof createPipeline>} */ let pipe;
-  /** @type {ReturnType<typeof createLightStore>} */ let store;
+  const store = createLightStore(gl, res, maxLights);
+  /** @type {unknown} */ let restoreError = null;
   /** @type {import('./layout.js').Layout | null} */ let layout = null;
   /** @type {{texture: WebGLTexture | null, buffer: WebGLBuffer | null, count: number} | null} */ let gpuLights = null;
   let size = [0, 0], disposed = false, frames = 0, lastCount = 0;
@@ -100,8 +73,8 @@ export function createClusteredLighting(gl, options) {
     try {
       baseState(gl);
       pipe = createPipeline(gl, res, { wanted, capacity, occupancy, maxLights, checkErrors, gpuTimers });
-      store = createLightStore(gl, res, maxLights);
-      store.allocate();
+      store.allocate(); // (re)uploads every light from the CPU copy at the next update()
+      if (layout) pipe.resize(layout);
     } catch (e) {
       res.disposeAll();
       throw e;
@@ -117,21 +90,24 @@ export function createClusteredLighting(gl, options) {
 
   function alive() {
     if (disposed) throw new StateError('this clustered lighting was disposed; create a new one');
+    if (restoreError) throw restoreError;
   }
 
   /** The texture the passes read lights from this frame (uploads or GPU-copies what changed). */
   function lightTexture() {
     if (!gpuLights) { store.upload(); return /** @type {WebGLTexture} */ (store.texture); }
     if (gpuLights.texture) return gpuLights.texture;
-    // Whole rows in one copy, the last partial row in a second: the buffer needs only count lights.
-    const buf = /** @type {WebGLBuffer} */ (gpuLights.buffer), tex = /** @type {WebGLTexture} */ (store.texture);
-    const full = Math.floor(gpuLights.count / LIGHTS_PER_ROW), rest = gpuLights.count - full * LIGHTS_PER_ROW;
-    if (full) copyBufferToTexture(gl, buf, tex, 3 * LIGHTS_PER_ROW, full, gl.RGBA, gl.FLOAT);
-    if (rest) copyBufferToTexture(gl, buf, tex, 3 * rest, 1, gl.RGBA, gl.FLOAT, 0, full, full * LIGHTS_PER_ROW * LIGHT_FLOATS * 4);
-    return tex;
+    copyGpuLights(gl, /** @type {WebGLBuffer} */ (gpuLights.buffer), gpuLights.count, /** @type {WebGLTexture} */ (store.texture));
+    return /** @type {WebGLTexture} */ (store.texture);
   }
 
   build();
+  const unwatch = watchContext(gl, {
+    lost() { res.forget(); gpuLights = null; }, // the application's GPU lights died with the context
+    restored() {
+      try { build(); } catch (e) { restoreError = e; }
+    },
+  });
 
   const api = {
     /** Mask format in use after the self-test: 'float' or 'rgba8'. */
@@ -183,27 +159,16 @@ export function createClusteredLighting(gl, options) {
     /**
      * Lights that live on the GPU: a texture in the store layout (README "GPU lights"), or a
      * buffer of 12 floats per light copied GPU-side into the store each update. null: back to
-     * the CPU store. No per-light CPU work happens in either case. A texture gets NEAREST
-     * min/mag filters set (texelFetch reads zeros from an incomplete texture).
+     * the CPU store. No per-light CPU work happens in either case. A buffer must hold count
+     * lights (checked); a texture gets NEAREST min/mag filters set (texelFetch reads zeros from
+     * an incomplete texture). After a context loss, hand them over again.
      * @param {{texture?: WebGLTexture, buffer?: WebGLBuffer, count: number} | null} src
      */
     useGpuLights(src) {
       alive();
       if (src === null) { gpuLights = null; store.markAll(); return; }
-      const s = check.options('useGpuLights', src, { texture: undefined, buffer: undefined, count: undefined });
-      if (!!s.texture === !!s.buffer) throw new TypeError('useGpuLights: pass exactly one of texture or buffer');
-      const count = check.int('useGpuLights count', s.count, 0, maxLights);
       if (culling === 'cpu') throw new StateError('useGpuLights: culling is "cpu", which needs the lights on the CPU; setCulling("gpu") first');
-      if (s.texture) {
-        // texelFetch needs a complete texture: a single-level RGBA32F texture is complete only with
-        // non-mipmap filtering, so set it here instead of letting a default filter read zeros.
-        const bound = gl.getParameter(gl.TEXTURE_BINDING_2D);
-        gl.bindTexture(gl.TEXTURE_2D, s.texture);
-        gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
-        gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
-        gl.bindTexture(gl.TEXTURE_2D, bound);
-      }
-      gpuLights = { texture: s.texture || null, buffer: s.buffer || null, count };
+      gpuLights = checkGpuLights(gl, src, maxLights);
     },
 
     /**
@@ -334,6 +299,41 @@ export function createClusteredLighting(gl, options) {
       return { ...decodeRecords(words, g.clusterCount, L.recordTexels, capacity), grid: g, frame, lightCount };
     },
 
+    /**
+     * Read this frame's light bounds back, asynchronously: per light the view-space bounding
+     * sphere (radius with the GPU margins), tile rectangle and slice range, or visible=false.
+     * @returns {Promise<{visible: boolean, sphere: number[], rect: number[], slices: number[]}[]>}
+     */
+    async readBounds() {
+      alive();
+      if (culling === 'cpu') throw new StateError('readBounds: culling is "cpu", the bounds pass did not run');
+      const n = lastCount;
+      if (!grid || n === 0) return [];
+      const f = new Float32Array((await readBufferAsync(gl, res, pipe.boundsBuffer, n * BOUNDS_FLOATS * 4)).buffer);
+      return Array.from({ length: n }, (_, i) => {
+        const o = i * BOUNDS_FLOATS;
+        return { visible: f[o + 3] >= 0, sphere: [...f.subarray(o, o + 4)], rect: [...f.subarray(o + 4, o + 8)], slices: [f[o + 8], f[o + 9]] };
+      });
+    },
+
+    /**
+     * Compile and link an application program whose sources may `#include "clustered"` (the
+     * forward chunk, with this configuration's defines) instead of pasting cl.glsl. Errors throw
+     * ShaderError naming `name`, the file (yours or the chunk's) and the numbered source at the
+     * failing line. The program is yours: dispose() does not delete it.
+     * @param {string} vertexSource @param {string} fragmentSource @param {{name?: string}} [opt]
+     * @returns {WebGLProgram}
+     */
+    createProgram(vertexSource, fragmentSource, opt) {
+      alive();
+      const { name } = check.options('createProgram', opt, { name: 'forward' });
+      const own = { [`${name}.vert`]: String(vertexSource), [`${name}.frag`]: String(fragmentSource) };
+      return buildProgram(gl, createTracker(gl), { pass: name, vert: `${name}.vert`, frag: `${name}.frag`, sources: { ...sources, ...own }, defines: pipe.defines });
+    },
+
+    /** True while the WebGL context is lost; update() does nothing then, and everything is rebuilt on restore. */
+    get contextLost() { return gl.isContextLost(); },
+
     /** What was chosen and what it costs. */
     get info() {
       return {
@@ -353,6 +353,7 @@ export function createClusteredLighting(gl, options) {
     dispose() {
       if (disposed) return;
       disposed = true;
+      unwatch();
       res.disposeAll();
     },
   };

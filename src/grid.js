@@ -79,12 +79,13 @@ export function nearFarFromProjection(m) {
 }
 
 /**
- * Default end of slice 0 when the caller gives none: far/500, but never before near.
- * (A tiny near then does not squeeze all slices towards the camera.)
+ * Default end of slice 0 when the caller gives none: far/500, kept within [near, 1000*near]
+ * (and below far). A tiny near then costs one slice instead of squeezing every slice towards the
+ * camera, and a huge far (1e7) does not swallow the whole scene into slice 0.
  * @param {number} near @param {number} far
  */
 export function defaultSliceNear(near, far) {
-  return Math.min(Math.max(near, far / 500), far);
+  return Math.min(Math.max(near, Math.min(far / 500, near * 1000)), far);
 }
 
 /**

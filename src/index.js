@@ -1,6 +1,7 @@
 // webgl-clustered-lights: GPU-only clustered lighting for WebGL2. Public API.
 
-export { createClusteredLighting, DEFAULT_OPTIONS } from './clusteredLighting.js';
+export { createClusteredLighting } from './clusteredLighting.js';
+export { DEFAULT_OPTIONS } from './options.js';
 export { ShaderError, CapabilityError, StateError } from './errors.js';
 export { rangeForIntensity, checkLight, packLight, POINT_MARK } from './lights.js';
 export { MAX_LIGHTS, LIGHTS_PER_ROW, LIGHT_FLOATS } from './layout.js';
@@ -11,3 +12,4 @@ export {
 export { axisSlopeBounds, lightBounds, spotSphere, tileCone, sphereMeetsCone, lightMeetsCluster } from './bounds.js';
 export { viewLights, referenceCull, compareLists } from './reference.js';
 export { mulberry32 } from './selfTest.js';
+export { shadeLight64, shadeAll64 } from './shadeReference.js';

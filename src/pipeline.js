@@ -65,6 +65,7 @@ export function createPipeline(gl, res, o) {
     format, mask, selfTest, defines, recordTexels, timers,
     get records() { return compact.texture; },
     get recordsBuffer() { return compact.buffer; },
+    get boundsBuffer() { return bounds.buffer; },
     get tileMask() { return raster.tileMask; },
     get sliceMask() { return raster.sliceMask; },
     get tileOcc() { return occupancy.tileOcc; },

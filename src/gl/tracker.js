@@ -16,6 +16,7 @@
  * @property {(o: object | null | undefined) => void} release delete one tracked object now
  * @property {() => number} live number of live objects
  * @property {() => void} disposeAll delete everything still live (idempotent)
+ * @property {() => void} forget drop every handle without deleting (the context was lost)
  */
 
 /**
@@ -57,5 +58,6 @@ export function createTracker(gl) {
     release,
     live: () => live.size,
     disposeAll: () => { for (const o of [...live.keys()]) release(o); },
+    forget: () => live.clear(),
   };
 }

@@ -1,0 +1,51 @@
+// Options of createClusteredLighting: defaults in plain sight, unknown keys rejected by name,
+// every value checked against its allowed range before any GL object exists.
+
+import * as check from './check.js';
+import { MAX_LIGHTS } from './layout.js';
+
+/**
+ * Options of createClusteredLighting. Unknown keys are rejected.
+ * @typedef {object} ClusteredLightingOptions
+ * @property {number} [maxLights] capacity of the light store, 1..65536 (default 1024)
+ * @property {number} [tileSize] tile edge in pixels, 1..4096 (default 32)
+ * @property {number} [slices] depth slices, 1..1024 (default 24)
+ * @property {number | null} [sliceNear] view depth where slice 0 ends; null: far/500 clamped to [near, 1000*near] (default null)
+ * @property {number} [maxLightsPerCluster] record capacity, 1..(2*MAX_TRANSFORM_FEEDBACK_INTERLEAVED_COMPONENTS-2): 126 on
+ *   every WebGL2 device (default 126).
+ *   A cluster with more lights is still shaded with all of them (slower mask walk).
+ * @property {'auto' | 'rgba8' | 'float'} [maskFormat] 'auto' picks float if its self-test passes, else rgba8 (default 'auto')
+ * @property {boolean} [occupancy] build per-word occupancy so loops skip empty mask words (default true)
+ * @property {boolean} [checkErrors] debugging: call gl.getError() after every pass and throw naming the pass.
+ *   This waits for the GPU; leave it off outside tests (default false)
+ * @property {boolean} [gpuTimers] time each pass with EXT_disjoint_timer_query_webgl2 where present; results
+ *   arrive frames later in `gpuTimes` (polled, never waited for) (default false)
+ * @property {'gpu' | 'cpu'} [culling] 'gpu': the passes build the lists; 'cpu': the float64 reference culler
+ *   builds them on the CPU and uploads them (the classic approach, for comparison; same shading) (default 'gpu')
+ */
+
+/** @type {Required<ClusteredLightingOptions>} */
+export const DEFAULT_OPTIONS = Object.freeze({
+  maxLights: 1024, tileSize: 32, slices: 24, sliceNear: null, maxLightsPerCluster: 126, maskFormat: 'auto', occupancy: true, checkErrors: false, gpuTimers: false, culling: 'gpu',
+});
+
+/**
+ * Check user options against DEFAULT_OPTIONS and the device's transform feedback limit.
+ * @param {ClusteredLightingOptions | undefined} options @param {number} maxTf MAX_TRANSFORM_FEEDBACK_INTERLEAVED_COMPONENTS
+ */
+export function parseOptions(options, maxTf) {
+  const o = check.options('createClusteredLighting', options, DEFAULT_OPTIONS);
+  if (o.sliceNear !== null) check.num('sliceNear', o.sliceNear, 0, Infinity, { minOpen: true });
+  return {
+    maxLights: check.int('maxLights', o.maxLights, 1, MAX_LIGHTS),
+    tileSize: check.int('tileSize', o.tileSize, 1, 4096),
+    slices: check.int('slices', o.slices, 1, 1024),
+    sliceNear: o.sliceNear,
+    capacity: check.int('maxLightsPerCluster', o.maxLightsPerCluster, 1, Math.floor(maxTf / 4) * 8 - 2),
+    maskFormat: check.oneOf('maskFormat', o.maskFormat, /** @type {const} */ (['auto', 'rgba8', 'float'])),
+    occupancy: check.bool('occupancy', o.occupancy),
+    checkErrors: check.bool('checkErrors', o.checkErrors),
+    gpuTimers: check.bool('gpuTimers', o.gpuTimers),
+    culling: check.oneOf('culling', o.culling, /** @type {const} */ (['gpu', 'cpu'])),
+  };
+}
