@@ -15,7 +15,7 @@ import { emptyFrameUniforms } from './gl/uniforms.js';
 import { buildProgram } from './gl/program.js';
 import { checkGpuLights, copyGpuLights } from './gpuLights.js';
 import { watchContext } from './contextLoss.js';
-import { makeGrid, nearFarFromProjection } from './grid.js';
+import { makeGrid, nearFarFromProjection, projectionParams } from './grid.js';
 import { BOUNDS_FLOATS, computeLayout, memoryOf } from './layout.js';
 import { parseOptions } from './options.js';
 import { createLightStore } from './lightStore.js';
@@ -210,6 +210,7 @@ export function createClusteredLighting(gl, options) {
       const c = check.options('update camera', camera, { view: undefined, projection: undefined, near: undefined, far: undefined });
       const view = check.vec('camera.view', c.view, 16);
       const projection = check.vec('camera.projection', c.projection, 16);
+      projectionParams(projection); // a projection we cannot use says so before anything else
       /** @type {number | undefined} */ let near = c.near;
       /** @type {number | undefined} */ let far = c.far;
       if (near === undefined || far === undefined) {
@@ -218,7 +219,13 @@ export function createClusteredLighting(gl, options) {
         near = near === undefined ? nf.near : near;
         far = far === undefined ? nf.far : far;
       }
-      if (!layout) api.resize(gl.drawingBufferWidth, gl.drawingBufferHeight);
+      if (!layout) {
+        if (!(gl.drawingBufferWidth > 0 && gl.drawingBufferHeight > 0)) {
+          throw new RangeError(`update: no resize() yet and the drawing buffer is ${gl.drawingBufferWidth}x${gl.drawingBufferHeight} ` +
+            '(a zero-size canvas): call resize(width, height) with the size you shade, each at least 1');
+        }
+        api.resize(gl.drawingBufferWidth, gl.drawingBufferHeight);
+      }
       const L = /** @type {import('./layout.js').Layout} */ (layout);
       const g = makeGrid({ width: size[0], height: size[1], tileSize, slices, near: /** @type {number} */ (near), far: /** @type {number} */ (far), sliceNear: o.sliceNear, projection });
       const rel = mat4.translate(new Float64Array(16), /** @type {any} */ (view), /** @type {any} */ (store.origin));

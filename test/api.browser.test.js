@@ -14,7 +14,7 @@ const W = 64, H = 48;
 const cam = camera({ eye: [0, 12, 40], target: [0, 0, 0], aspect: W / H });
 const CAM = { view: cam.view, projection: cam.projection };
 const SYNC_CALLS = ['readPixels', 'getBufferSubData', 'finish', 'clientWaitSync', 'getSyncParameter', 'getQueryParameter',
-  'getError', 'getShaderParameter', 'getProgramParameter', 'checkFramebufferStatus', 'fenceSync', 'getShaderInfoLog', 'getProgramInfoLog'];
+  'getError', 'getShaderParameter', 'checkFramebufferStatus', 'fenceSync', 'getShaderInfoLog', 'getProgramInfoLog'];
 
 describe('update()', () => {
   test('issues no readback or sync call', () => {
@@ -23,11 +23,16 @@ describe('update()', () => {
     const cl = createClusteredLighting(w.gl, { maxLights: 1024 });
     cl.setLights(plazaLights(1024));
     cl.resize(W, H);
+    // with an application program in use, as in a real frame
+    const prog = twgl.createProgram(raw, ['#version 300 es\nvoid main(){gl_Position=vec4(0);}', '#version 300 es\nprecision highp float;out vec4 o;void main(){o=vec4(1);}']);
+    raw.useProgram(prog);
     w.reset();
     cl.update(CAM);
     cl.update(CAM);
     const used = [...w.calls.keys()];
     expect(used.filter((n) => SYNC_CALLS.includes(n))).toEqual([]);
+    // the one program query made is WebGL's own deletion flag (answered without the GPU)
+    for (const a of w.args.get('getProgramParameter') || []) expect(a[1]).toBe(raw.DELETE_STATUS);
     expect(used).toContain('drawArraysInstanced'); // it did run the passes
     expect(raw.getError()).toBe(raw.NO_ERROR);
     cl.dispose();
@@ -101,6 +106,21 @@ describe('update()', () => {
     expect(gl.getError()).toBe(gl.NO_ERROR);
     cl.dispose();
   });
+});
+
+test('an application program deleted while current does not trip update()', () => {
+  const { gl } = makeContext(W, H);
+  const cl = createClusteredLighting(gl, { maxLights: 64, checkErrors: true });
+  cl.setLights(plazaLights(64));
+  cl.resize(W, H);
+  const prog = twgl.createProgram(gl, ['#version 300 es\nvoid main(){gl_Position=vec4(0);}', '#version 300 es\nprecision highp float;out vec4 o;void main(){o=vec4(1);}']);
+  gl.useProgram(prog);
+  gl.deleteProgram(prog); // still current, flagged for deletion
+  cl.update(CAM);
+  cl.update(CAM);
+  expect(gl.getError()).toBe(gl.NO_ERROR);
+  expect(gl.getParameter(gl.CURRENT_PROGRAM)).toBeNull();
+  cl.dispose();
 });
 
 describe('dispose()', () => {

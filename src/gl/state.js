@@ -30,6 +30,9 @@ export function saveState(gl) {
   /** @type {Snapshot} */ const s = { caps: {}, p: {}, units: [] };
   for (const c of CAPS) s.caps[c] = gl.isEnabled(g[c]);
   for (const n of PARAMS) s.p[n] = gl.getParameter(g[n]);
+  // A program deleted while current stays current only until another is used (ours will be),
+  // then it is gone: remember it as null. (DELETE_STATUS is WebGL's own flag, no GPU wait.)
+  if (s.p.CURRENT_PROGRAM && gl.getProgramParameter(s.p.CURRENT_PROGRAM, gl.DELETE_STATUS)) s.p.CURRENT_PROGRAM = null;
   for (let u = 0; u < UNITS; u++) {
     gl.activeTexture(gl.TEXTURE0 + u);
     s.units.push({ tex: gl.getParameter(gl.TEXTURE_BINDING_2D), sampler: gl.getParameter(gl.SAMPLER_BINDING) });
@@ -41,26 +44,30 @@ export function saveState(gl) {
 /** @param {WebGL2RenderingContext} gl @param {Snapshot} s */
 export function restoreState(gl, s) {
   const g = /** @type {any} */ (gl);
+  // An object the application deleted while it was bound (a current program, say) stays alive
+  // only until something else is bound: ours did that, so it is gone now and binding it again
+  // would be an error. Restore such a binding as null.
+  /** @template T @param {T} o @param {(o: any) => boolean} exists @returns {T | null} */
+  const still = (o, exists) => (o && exists.call(gl, o) ? o : null);
   for (const c of CAPS) (s.caps[c] ? gl.enable(g[c]) : gl.disable(g[c]));
   const p = s.p;
   for (let u = 0; u < UNITS; u++) {
     gl.activeTexture(gl.TEXTURE0 + u);
-    gl.bindTexture(gl.TEXTURE_2D, s.units[u].tex);
-    gl.bindSampler(u, s.units[u].sampler);
+    gl.bindTexture(gl.TEXTURE_2D, still(s.units[u].tex, gl.isTexture));
+    gl.bindSampler(u, still(s.units[u].sampler, gl.isSampler));
   }
   gl.activeTexture(p.ACTIVE_TEXTURE);
-  gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, p.FRAMEBUFFER_BINDING);
-  gl.bindFramebuffer(gl.READ_FRAMEBUFFER, p.READ_FRAMEBUFFER_BINDING);
+  gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, still(p.FRAMEBUFFER_BINDING, gl.isFramebuffer));
+  gl.bindFramebuffer(gl.READ_FRAMEBUFFER, still(p.READ_FRAMEBUFFER_BINDING, gl.isFramebuffer));
   gl.viewport(p.VIEWPORT[0], p.VIEWPORT[1], p.VIEWPORT[2], p.VIEWPORT[3]);
-  gl.useProgram(p.CURRENT_PROGRAM);
-  gl.bindTransformFeedback(gl.TRANSFORM_FEEDBACK, p.TRANSFORM_FEEDBACK_BINDING);
-  gl.bindVertexArray(p.VERTEX_ARRAY_BINDING);
-  gl.bindBuffer(gl.ARRAY_BUFFER, p.ARRAY_BUFFER_BINDING);
-  gl.bindBuffer(gl.PIXEL_UNPACK_BUFFER, p.PIXEL_UNPACK_BUFFER_BINDING);
-  gl.bindBuffer(gl.PIXEL_PACK_BUFFER, p.PIXEL_PACK_BUFFER_BINDING);
-  gl.bindBuffer(gl.COPY_READ_BUFFER, p.COPY_READ_BUFFER_BINDING);
-  gl.bindBuffer(gl.COPY_WRITE_BUFFER, p.COPY_WRITE_BUFFER_BINDING);
-  gl.bindBuffer(gl.TRANSFORM_FEEDBACK_BUFFER, p.TRANSFORM_FEEDBACK_BUFFER_BINDING);
+  gl.useProgram(still(p.CURRENT_PROGRAM, gl.isProgram));
+  gl.bindTransformFeedback(gl.TRANSFORM_FEEDBACK, still(p.TRANSFORM_FEEDBACK_BINDING, gl.isTransformFeedback));
+  gl.bindVertexArray(still(p.VERTEX_ARRAY_BINDING, gl.isVertexArray));
+  for (const [target, name] of [[gl.ARRAY_BUFFER, 'ARRAY_BUFFER_BINDING'], [gl.PIXEL_UNPACK_BUFFER, 'PIXEL_UNPACK_BUFFER_BINDING'],
+    [gl.PIXEL_PACK_BUFFER, 'PIXEL_PACK_BUFFER_BINDING'], [gl.COPY_READ_BUFFER, 'COPY_READ_BUFFER_BINDING'],
+    [gl.COPY_WRITE_BUFFER, 'COPY_WRITE_BUFFER_BINDING'], [gl.TRANSFORM_FEEDBACK_BUFFER, 'TRANSFORM_FEEDBACK_BUFFER_BINDING']]) {
+    gl.bindBuffer(/** @type {number} */ (target), still(p[name], gl.isBuffer));
+  }
   gl.blendFuncSeparate(p.BLEND_SRC_RGB, p.BLEND_DST_RGB, p.BLEND_SRC_ALPHA, p.BLEND_DST_ALPHA);
   gl.blendEquationSeparate(p.BLEND_EQUATION_RGB, p.BLEND_EQUATION_ALPHA);
   const m = p.COLOR_WRITEMASK;

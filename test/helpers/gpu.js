@@ -66,12 +66,22 @@ export function compareImages(a, b) {
  */
 export function countingContext(gl) {
   /** @type {Map<string, number>} */ const calls = new Map();
+  /** @type {Map<string, any[][]>} */ const args = new Map();
   const proxy = new Proxy(gl, {
     get(target, prop) {
       const v = Reflect.get(target, prop, target);
       if (typeof v !== 'function') return v;
-      return (...args) => { calls.set(String(prop), (calls.get(String(prop)) || 0) + 1); return v.apply(target, args); };
+      return (...a) => {
+        const n = String(prop);
+        calls.set(n, (calls.get(n) || 0) + 1);
+        if (!args.has(n)) args.set(n, []);
+        /** @type {any[][]} */ (args.get(n)).push(a);
+        return v.apply(target, a);
+      };
     },
   });
-  return { gl: /** @type {WebGL2RenderingContext} */ (proxy), calls, reset: () => calls.clear(), total: () => [...calls.values()].reduce((a, b) => a + b, 0) };
+  return {
+    gl: /** @type {WebGL2RenderingContext} */ (proxy), calls, args,
+    reset: () => { calls.clear(); args.clear(); }, total: () => [...calls.values()].reduce((a, b) => a + b, 0),
+  };
 }
