@@ -28,12 +28,14 @@ vec3 clShadeLight(ClSurface s, ClLight L) {
   float win = 1.0 - x * x;
   float atten = win * win / max(d2, CL_MIN_D2);
   vec3 l = toL * inversesqrt(max(d2, 1.0e-30));
+#if CL_SPOTS // compiled out by the variant for scenes without spot lights
   if (L.cosOuter > -1.5) {
     float cd = dot(-l, L.direction);
     float k = clamp((cd - L.cosOuter) / max(L.cosInner - L.cosOuter, 1.0e-4), 0.0, 1.0);
     if (k <= 0.0) return vec3(0.0);
     atten *= k * k;
   }
+#endif
   return clBrdf(s, l, L.radiance, atten);
 }
 
@@ -58,8 +60,10 @@ vec3 clBrdf(ClSurface s, vec3 l, vec3 radiance, float atten) {
   if (NdotL <= 0.0) return vec3(0.0);
   vec3 h = normalize(l + s.viewDir);
   float NdotV = max(dot(s.normal, s.viewDir), 1.0e-4);
-  float NdotH = max(dot(s.normal, h), 0.0);
-  float VdotH = max(dot(s.viewDir, h), 0.0);
+  // clamp to 1 as well: with the light at the eye (l == viewDir) rounding gives 1 + ulp, and
+  // pow() of the negative base below is undefined: NaN on Mesa, finite on SwiftShader.
+  float NdotH = clamp(dot(s.normal, h), 0.0, 1.0);
+  float VdotH = clamp(dot(s.viewDir, h), 0.0, 1.0);
   float a = max(s.roughness * s.roughness, 1.0e-3);
   float a2 = a * a;
   float dd = NdotH * NdotH * (a2 - 1.0) + 1.0;

@@ -1,5 +1,7 @@
 // Clustered lighting for the application's fragment shader (paste after #version and your
-// precision statements; it sets highp defaults). Functions:
+// precision statements; it sets highp defaults). Variants (cl.createForwardProgram picks them):
+// CL_SPOTS 0 drops the spot cone code, CL_OVERFLOW 0 the mask walk of overflowing clusters.
+// Functions:
 //   vec3 clShade(ClSurface s)      lights of this fragment's cluster (GPU-made lists)
 //   vec3 clShadeAll(ClSurface s)   every light, in index order (the brute-force reference)
 //   vec3 clShadeAllPhysical(ClSurface s)  every light, inverse-square, no range (the physical reference)
@@ -55,13 +57,16 @@ ClCursor clBegin(vec2 fragCoord, vec3 position) {
 }
 
 bool clNext(inout ClCursor c) {
+#if CL_OVERFLOW
   if (!c.overflow) {
+#endif
     if (c.k >= c.count) return false;
     int u = 1 + (c.k >> 1);
     uint v = texelFetch(clRecords, c.record + ivec2(u >> 2, 0), 0)[u & 3];
     c.light = int((c.k & 1) == 0 ? (v & 0xFFFFu) : (v >> 16));
     c.k++;
     return true;
+#if CL_OVERFLOW
   }
   // Overflow: the record holds only the first CL_CAPACITY lights, so walk the cluster's
   // tile AND slice masks (a superset, ascending). Slower, never drops a light.
@@ -88,6 +93,7 @@ bool clNext(inout ClCursor c) {
     }
   }
   return false;
+#endif
 }
 
 // Light i at surface s. Fetches the light's first texel and tests the range before the other
@@ -103,6 +109,7 @@ vec3 clShadeLightIndex(ClSurface s, int i) {
 }
 
 vec3 clShade(ClSurface s) {
+  if (clCounts.x == 0) return vec3(0.0); // no lights: one branch, nothing fetched
   vec3 sum = vec3(0.0);
   for (ClCursor c = clBegin(gl_FragCoord.xy, s.position); clNext(c);) sum += clShadeLightIndex(s, c.light);
   return sum;

@@ -4,7 +4,8 @@
 
 import * as twgl from 'twgl.js';
 
-const VERT = `#version 300 es
+/** The vertex shader of the scene renderer (position + normal, world space). */
+export const SCENE_VERT = `#version 300 es
 in vec3 position;
 in vec3 normal;
 uniform mat4 uViewProj;
@@ -46,7 +47,7 @@ void main() {
  * @param {import('./geometry.js').MeshArrays} mesh
  */
 export function createSceneRenderer(gl, cl, mesh) {
-  const programInfo = twgl.createProgramInfo(gl, [VERT, forwardFragment(cl.glsl)], {
+  const programInfo = twgl.createProgramInfo(gl, [SCENE_VERT, forwardFragment(cl.glsl)], {
     errorCallback: (msg) => { throw new Error(`scene shader: ${msg}`); },
   });
   const bufferInfo = twgl.createBufferInfoFromArrays(gl, { position: mesh.position, normal: mesh.normal });

@@ -8,19 +8,20 @@ import { sources } from '../glsl/manifest.js';
 import * as check from './check.js';
 import { CHUNK_TEXTURES, bindChunkUniforms, chunkSource } from './chunk.js';
 import { StateError } from './errors.js';
-import { fillFrame } from './frame.js';
+import { checkCamera, fillFrame } from './frame.js';
 import { baseState, restoreState, saveState } from './gl/state.js';
 import { createTracker } from './gl/tracker.js';
 import { emptyFrameUniforms } from './gl/uniforms.js';
 import { buildProgram } from './gl/program.js';
 import { checkGpuLights, copyGpuLights } from './gpuLights.js';
+import { createForwardProgram } from './forwardProgram.js';
 import { watchContext } from './contextLoss.js';
-import { makeGrid, nearFarFromProjection, projectionParams } from './grid.js';
+import { makeGrid } from './grid.js';
 import { BOUNDS_FLOATS, computeLayout, memoryOf } from './layout.js';
 import { parseOptions } from './options.js';
 import { createLightStore } from './lightStore.js';
 import { createPipeline } from './pipeline.js';
-import { decodeRecords, readBufferAsync } from './readback.js';
+import { decodeBounds, decodeRecords, readBufferAsync } from './readback.js';
 import { viewLights } from './reference.js';
 
 /**
@@ -66,6 +67,12 @@ export function createClusteredLighting(gl, options) {
   let size = [0, 0], disposed = false, frames = 0, lastCount = 0;
   /** @type {import('./grid.js').Grid | null} */ let grid = null;
   /** @type {Uint32Array | null} */ let cpuRecordWords = null; // the last frame's records in 'cpu' mode
+  // "Nothing changed, nothing done": the inputs of the last frame that ran the passes, and
+  // whether anything outside them (resize, restore, mode, GPU lights) invalidated its results.
+  /** @type {number[] | null} */ let lastKey = null;
+  let stale = true, skipped = 0;
+  /** What the scene of the last update() needs from the forward shader (its variant). */
+  let features = { spots: true, overflow: true };
 
   /** Choose the mask format (self-test) and build every GL object. */
   function build() {
@@ -75,6 +82,7 @@ export function createClusteredLighting(gl, options) {
       pipe = createPipeline(gl, res, { wanted, capacity, occupancy, maxLights, checkErrors, gpuTimers });
       store.allocate(); // (re)uploads every light from the CPU copy at the next update()
       if (layout) pipe.resize(layout);
+      stale = true;
     } catch (e) {
       res.disposeAll();
       throw e;
@@ -153,6 +161,7 @@ export function createClusteredLighting(gl, options) {
       alive();
       const m = check.oneOf('culling', mode, /** @type {const} */ (['gpu', 'cpu']));
       if (m === 'cpu' && gpuLights) throw new StateError('culling="cpu" needs the lights on the CPU; call useGpuLights(null) first');
+      if (m !== culling) stale = true;
       culling = m;
     },
 
@@ -195,6 +204,7 @@ export function createClusteredLighting(gl, options) {
       if (gl.isContextLost()) return;
       const snap = saveState(gl);
       try {
+        stale = true;
         pipe.resize(L);
       } finally {
         restoreState(gl, snap);
@@ -202,23 +212,14 @@ export function createClusteredLighting(gl, options) {
     },
 
     /**
-     * Build this frame's cluster lists on the GPU. No readback, no wait.
+     * Build this frame's cluster lists on the GPU. No readback, no wait. When nothing changed
+     * since the last frame (camera, grid, lights, mode; CPU-side lights only) no pass runs and
+     * no GL call is made: the lists of the last frame stay in use.
      * @param {Camera} camera
      */
     update(camera) {
       alive();
-      const c = check.options('update camera', camera, { view: undefined, projection: undefined, near: undefined, far: undefined });
-      const view = check.vec('camera.view', c.view, 16);
-      const projection = check.vec('camera.projection', c.projection, 16);
-      projectionParams(projection); // a projection we cannot use says so before anything else
-      /** @type {number | undefined} */ let near = c.near;
-      /** @type {number | undefined} */ let far = c.far;
-      if (near === undefined || far === undefined) {
-        const nf = nearFarFromProjection(projection);
-        if (!nf) throw new RangeError('camera: near/far cannot be read from this projection (infinite far, reversed or [0,1] depth?): pass camera.near and camera.far');
-        near = near === undefined ? nf.near : near;
-        far = far === undefined ? nf.far : far;
-      }
+      const { view, projection, near, far } = checkCamera(camera);
       if (!layout) {
         if (!(gl.drawingBufferWidth > 0 && gl.drawingBufferHeight > 0)) {
           throw new RangeError(`update: no resize() yet and the drawing buffer is ${gl.drawingBufferWidth}x${gl.drawingBufferHeight} ` +
@@ -227,13 +228,22 @@ export function createClusteredLighting(gl, options) {
         api.resize(gl.drawingBufferWidth, gl.drawingBufferHeight);
       }
       const L = /** @type {import('./layout.js').Layout} */ (layout);
-      const g = makeGrid({ width: size[0], height: size[1], tileSize, slices, near: /** @type {number} */ (near), far: /** @type {number} */ (far), sliceNear: o.sliceNear, projection });
+      const g = makeGrid({ width: size[0], height: size[1], tileSize, slices, near, far, sliceNear: o.sliceNear, projection });
       const rel = mat4.translate(new Float64Array(16), /** @type {any} */ (view), /** @type {any} */ (store.origin));
       const count = api.lightCount;
+      features = { spots: gpuLights ? true : store.hasSpots(), overflow: count > capacity };
       fillFrame(u, g, L, rel, count);
       grid = g;
       lastCount = count;
       frames++;
+      // Same camera, grid, lights and mode as the last frame: its lists are still right.
+      // (GPU-resident lights may have changed without us knowing, so they always run.)
+      const key = [...u.clGrid, ...u.clScreen, ...u.clSlicing, ...u.clProj, ...u.clView, ...u.clCounts, culling === 'cpu' ? 1 : 0];
+      if (!stale && !gpuLights && !store.dirty && lastKey && key.every((v, i) => v === /** @type {number[]} */ (lastKey)[i])) {
+        skipped++;
+        return;
+      }
+      lastKey = null;
       if (gl.isContextLost()) return;
       const snap = saveState(gl);
       try {
@@ -246,6 +256,8 @@ export function createClusteredLighting(gl, options) {
           cpuRecordWords = null;
           pipe.run(u, g.clusterCount, lightTexture, count);
         }
+        lastKey = key;
+        stale = false;
       } finally {
         restoreState(gl, snap);
       }
@@ -316,11 +328,7 @@ export function createClusteredLighting(gl, options) {
       if (culling === 'cpu') throw new StateError('readBounds: culling is "cpu", the bounds pass did not run');
       const n = lastCount;
       if (!grid || n === 0) return [];
-      const f = new Float32Array((await readBufferAsync(gl, res, pipe.boundsBuffer, n * BOUNDS_FLOATS * 4)).buffer);
-      return Array.from({ length: n }, (_, i) => {
-        const o = i * BOUNDS_FLOATS;
-        return { visible: f[o + 3] >= 0, sphere: [...f.subarray(o, o + 4)], rect: [...f.subarray(o + 4, o + 8)], slices: [f[o + 8], f[o + 9]] };
-      });
+      return decodeBounds(await readBufferAsync(gl, res, pipe.boundsBuffer, n * BOUNDS_FLOATS * 4), n);
     },
 
     /**
@@ -338,6 +346,23 @@ export function createClusteredLighting(gl, options) {
       return buildProgram(gl, createTracker(gl), { pass: name, vert: `${name}.vert`, frag: `${name}.frag`, sources: { ...sources, ...own }, defines: pipe.defines });
     },
 
+    /**
+     * Your forward program in variants picked per frame: `.program` (or `.programInfo` for twgl)
+     * is the leanest build that is right for the last update(): no spot code when no light is a
+     * spot, no overflow mask walk when lightCount <= capacity. Other variants compile without
+     * waiting where KHR_parallel_shader_compile exists; the general build serves meanwhile.
+     * Sources may `#include "clustered"`. dispose() on the returned object deletes its programs.
+     * @param {string} vertexSource @param {string} fragmentSource @param {{name?: string}} [opt]
+     */
+    createForwardProgram(vertexSource, fragmentSource, opt) {
+      alive();
+      const { name } = check.options('createForwardProgram', opt, { name: 'forward' });
+      return createForwardProgram(gl, { name, vs: String(vertexSource), fs: String(fragmentSource), sources, defines: pipe.defines, features: () => features });
+    },
+
+    /** What the last frame's scene needs: {spots, overflow} (the forward variant's switches). */
+    get features() { return { ...features }; },
+
     /** True while the WebGL context is lost; update() does nothing then, and everything is rebuilt on restore. */
     get contextLost() { return gl.isContextLost(); },
 
@@ -345,7 +370,7 @@ export function createClusteredLighting(gl, options) {
     get info() {
       return {
         maskFormat: pipe.format, selfTest: { ...pipe.selfTest }, capacity, maxLights, occupancy, culling,
-        gpuTimers: pipe.timers.available,
+        gpuTimers: pipe.timers.available, framesSkipped: skipped,
         grid: layout ? { tilesX: layout.tilesX, tilesY: layout.tilesY, slices, tileSize, clusters: layout.clusters } : null,
         memory: layout ? memoryOf(layout, pipe.mask, occupancy) : null,
         limits: { MAX_TEXTURE_SIZE: maxTex, MAX_TRANSFORM_FEEDBACK_INTERLEAVED_COMPONENTS: maxTf },

@@ -1,4 +1,29 @@
-// Per-frame uniform values, filled once per update() from the grid, the layout and the light count.
+// One frame's inputs: the camera, checked, and the uniform values filled once per update() from
+// the grid, the layout and the light count.
+
+import * as check from './check.js';
+import { nearFarFromProjection, projectionParams } from './grid.js';
+
+/**
+ * Check an update() camera; near/far come from the matrix where it is a standard perspective.
+ * @param {unknown} camera
+ * @returns {{view: ArrayLike<number>, projection: ArrayLike<number>, near: number, far: number}}
+ */
+export function checkCamera(camera) {
+  /** @type {{view?: unknown, projection?: unknown, near?: number, far?: number}} */
+  const c = check.options('update camera', camera, { view: undefined, projection: undefined, near: undefined, far: undefined });
+  const view = check.vec('camera.view', c.view, 16);
+  const projection = check.vec('camera.projection', c.projection, 16);
+  projectionParams(projection); // a projection we cannot use says so before anything else
+  let near = c.near, far = c.far;
+  if (near === undefined || far === undefined) {
+    const nf = nearFarFromProjection(projection);
+    if (!nf) throw new RangeError('camera: near/far cannot be read from this projection (infinite far, reversed or [0,1] depth?): pass camera.near and camera.far');
+    near = near === undefined ? nf.near : near;
+    far = far === undefined ? nf.far : far;
+  }
+  return { view, projection, near, far };
+}
 
 /**
  * @param {import('./gl/uniforms.js').FrameUniforms} u

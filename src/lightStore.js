@@ -19,6 +19,8 @@ export function createLightStore(gl, res, maxLights) {
   const lo = new Int32Array(rows).fill(LIGHTS_PER_ROW), hi = new Int32Array(rows).fill(-1);
   let dirtyRows = 0;
   let count = 0;
+  let version = 0; // bumps on every write: keys caches of facts about the lights
+  /** @type {{version: number, count: number, spots: boolean}} */ let spotCache = { version: -1, count: -1, spots: true };
   /** @type {[number, number, number]} */
   let origin = [0, 0, 0];
   /** @type {WebGLTexture | null} */ let texture = null;
@@ -33,11 +35,13 @@ export function createLightStore(gl, res, maxLights) {
   }
 
   function markAll() {
+    version++;
     lo.fill(0); hi.fill(LIGHTS_PER_ROW - 1); dirtyRows = rows;
   }
 
   /** @param {number} i */
   function mark(i) {
+    version++;
     const r = (i / LIGHTS_PER_ROW) | 0, c = i - r * LIGHTS_PER_ROW;
     if (hi[r] < 0) dirtyRows++;
     if (c < lo[r]) lo[r] = c;
@@ -51,6 +55,16 @@ export function createLightStore(gl, res, maxLights) {
     get origin() { return origin; },
     get dirty() { return dirtyRows > 0; },
     allocate,
+
+    /** Is any of the lights 0..count-1 a spot? (Scans only after a change.) */
+    hasSpots() {
+      if (spotCache.version !== version || spotCache.count !== count) {
+        let spots = false;
+        for (let i = 0; i < count && !spots; i++) spots = data[i * LIGHT_FLOATS + 7] > -1.5;
+        spotCache = { version, count, spots };
+      }
+      return spotCache.spots;
+    },
 
     /** @param {number} n */
     setCount(n) {

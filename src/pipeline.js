@@ -36,6 +36,7 @@ export function createPipeline(gl, res, o) {
   const defines = {
     CL_LIGHTS_PER_ROW: LIGHTS_PER_ROW, CL_BOUNDS_PER_ROW: BOUNDS_PER_ROW, CL_BITS: mask.bits, CL_MASK_FLOAT: mask.float,
     CL_RECORD_TEXELS: recordTexels, CL_CAPACITY: o.capacity, CL_OCCUPANCY: o.occupancy,
+    CL_SPOTS: true, CL_OVERFLOW: true, // the general forward chunk; variants switch these off
   };
   const ctx = { res, sources, defines };
   const bounds = createLightBoundsPass(gl, { ...ctx, maxLights: o.maxLights });

@@ -70,3 +70,16 @@ export function decodeRecords(words, clusters, recordTexels, capacity) {
     },
   };
 }
+
+/**
+ * Decode light bounds records (glsl/boundsRecord.glsl layout) of `n` lights.
+ * @param {Uint32Array} words raw buffer @param {number} n
+ * @returns {{visible: boolean, sphere: number[], rect: number[], slices: number[]}[]}
+ */
+export function decodeBounds(words, n) {
+  const f = new Float32Array(words.buffer, words.byteOffset, words.length);
+  return Array.from({ length: n }, (_, i) => {
+    const o = i * 20;
+    return { visible: f[o + 3] >= 0, sphere: [...f.subarray(o, o + 4)], rect: [...f.subarray(o + 4, o + 8)], slices: [f[o + 8], f[o + 9]] };
+  });
+}

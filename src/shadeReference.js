@@ -38,7 +38,7 @@ export function shadeLight64(s, L) {
   if (NdotL <= 0) return [0, 0, 0];
   const hv = l.map((v, k) => v + s.viewDir[k]), hl = Math.sqrt(dot(hv, hv));
   const h = hv.map((v) => v / hl);
-  const NdotV = Math.max(dot(s.normal, s.viewDir), 1e-4), NdotH = Math.max(dot(s.normal, h), 0), VdotH = Math.max(dot(s.viewDir, h), 0);
+  const NdotV = Math.max(dot(s.normal, s.viewDir), 1e-4), NdotH = sat(dot(s.normal, h)), VdotH = sat(dot(s.viewDir, h));
   const a = Math.max(s.roughness * s.roughness, 1e-3), a2 = a * a;
   const dd = NdotH * NdotH * (a2 - 1) + 1, D = a2 / (Math.PI * dd * dd);
   const gv = NdotL * Math.sqrt(NdotV * NdotV * (1 - a2) + a2), gl = NdotV * Math.sqrt(NdotL * NdotL * (1 - a2) + a2);

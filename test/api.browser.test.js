@@ -13,6 +13,8 @@ import { camera, compareImages, countingContext, makeContext, renderPixels } fro
 const W = 64, H = 48;
 const cam = camera({ eye: [0, 12, 40], target: [0, 0, 0], aspect: W / H });
 const CAM = { view: cam.view, projection: cam.projection };
+const cam2 = camera({ eye: [1, 12, 40], target: [0, 0, 0], aspect: W / H });
+const CAM2 = { view: cam2.view, projection: cam2.projection };
 const SYNC_CALLS = ['readPixels', 'getBufferSubData', 'finish', 'clientWaitSync', 'getSyncParameter', 'getQueryParameter',
   'getError', 'getShaderParameter', 'checkFramebufferStatus', 'fenceSync', 'getShaderInfoLog', 'getProgramInfoLog'];
 
@@ -48,21 +50,49 @@ describe('update()', () => {
       cl.resize(W, H);
       cl.update(CAM); // uploads everything once
       w.reset();
-      cl.update(CAM);
+      cl.update(CAM2); // the camera moved: every pass runs, no light is uploaded
       counts[n] = w.total();
       expect(w.calls.get('texSubImage2D') || 0).toBe(2); // the two GPU-side copies, no light upload
+      expect(w.calls.get('drawArraysInstanced')).toBe(2);
       // Changing 3 lights in one row uploads one span; in two rows, two.
       cl.setLight(5, { position: [1, 1, 1], range: 2 });
       cl.setLight(9, { position: [1, 1, 1], range: 2 });
       cl.setLight(LIGHTS_PER_ROW + 1, { position: [1, 1, 1], range: 2 });
       w.reset();
-      cl.update(CAM);
+      cl.update(CAM2);
       expect(w.calls.get('texSubImage2D')).toBe(2 + 2);
       expect(raw.getError()).toBe(raw.NO_ERROR);
       cl.dispose();
     }
     expect(counts[16384]).toBe(counts[1024]);
     expect(counts[65536]).toBe(counts[1024]);
+  });
+
+  test('nothing changed, nothing done: an unchanged frame makes no GL call at all', async () => {
+    const { gl: raw } = makeContext(W, H);
+    const w = countingContext(raw);
+    const cl = createClusteredLighting(w.gl, { maxLights: 1024 });
+    cl.setLights(plazaLights(1024));
+    cl.resize(W, H);
+    cl.update(CAM);
+    const first = await cl.readClusters();
+    w.reset();
+    for (let k = 0; k < 5; k++) { cl.resize(W, H); cl.update(CAM); }
+    expect(w.total()).toBe(0);
+    expect(cl.info.framesSkipped).toBe(5);
+    expect((await cl.readClusters()).lists).toEqual(first.lists);
+    // each kind of change runs the passes again
+    const changes = { camera: () => {}, light: () => cl.setLight(3, { position: [0, 1, 0], range: 3 }), count: () => cl.setLightCount(1000),
+      size: () => cl.resize(W + 1, H), cpuMode: () => cl.setCulling('cpu'), gpuMode: () => cl.setCulling('gpu') };
+    for (const [what, change] of Object.entries(changes)) {
+      cl.update(CAM); // settle on CAM
+      change();
+      w.reset();
+      cl.update(what === 'camera' ? CAM2 : CAM);
+      expect(w.calls.get('drawArrays') || w.calls.get('texSubImage2D') || 0, what).toBeGreaterThan(0);
+    }
+    expect(raw.getError()).toBe(raw.NO_ERROR);
+    cl.dispose();
   });
 
   test('leaves the application GL state as it found it', () => {

@@ -15,55 +15,93 @@ import { errorLines, numberedSource, preprocess } from './preprocess.js';
  */
 
 /**
- * @param {WebGL2RenderingContext} gl @param {import('./tracker.js').Tracker} res
- * @param {number} type @param {import('./preprocess.js').Preprocessed} pre @param {string} pass @param {string} file
+ * A program whose compile and link have been issued but not checked: with
+ * KHR_parallel_shader_compile the driver finishes them in the background.
+ * @typedef {object} PendingProgram
+ * @property {WebGLProgram} program
+ * @property {WebGLShader} vs
+ * @property {WebGLShader} fs
+ * @property {import('./preprocess.js').Preprocessed} vp
+ * @property {import('./preprocess.js').Preprocessed} fp
+ * @property {ProgramSpec} spec
  */
-function compile(gl, res, type, pre, pass, file) {
-  const sh = res.shader(type);
-  gl.shaderSource(sh, pre.code);
-  gl.compileShader(sh);
-  if (!gl.getShaderParameter(sh, gl.COMPILE_STATUS) && !gl.isContextLost()) {
-    const log = gl.getShaderInfoLog(sh) || '(no info log)';
-    res.deleteShader(sh);
-    const marks = errorLines(log);
-    const first = [...marks][0];
-    const at = first && pre.lines[first - 1] ? pre.lines[first - 1] : { file, line: 0 };
-    const stage = type === gl.VERTEX_SHADER ? 'vertex' : 'fragment';
-    const source = numberedSource(pre, marks);
-    throw new ShaderError(
-      `${pass}: ${stage} shader ${file} failed to compile at ${at.file}:${at.line}: ${log.trim().split('\n')[0]}\n${source}`,
-      { pass, file: at.file, log, source });
-  }
-  return sh;
+
+/**
+ * Issue compile and link without asking for any status (no wait).
+ * @param {WebGL2RenderingContext} gl @param {import('./tracker.js').Tracker} res @param {ProgramSpec} spec
+ * @returns {PendingProgram}
+ */
+export function startProgram(gl, res, spec) {
+  const defines = spec.defines || {};
+  const vp = preprocess(spec.vert, { ...spec.sources }, defines);
+  const fp = preprocess(spec.frag, { ...spec.sources }, defines);
+  /** @param {number} type @param {import('./preprocess.js').Preprocessed} pre */
+  const shader = (type, pre) => {
+    const sh = res.shader(type);
+    gl.shaderSource(sh, pre.code);
+    gl.compileShader(sh);
+    return sh;
+  };
+  const vs = shader(gl.VERTEX_SHADER, vp), fs = shader(gl.FRAGMENT_SHADER, fp);
+  const program = res.program();
+  gl.attachShader(program, vs);
+  gl.attachShader(program, fs);
+  if (spec.varyings) gl.transformFeedbackVaryings(program, spec.varyings, gl.INTERLEAVED_ATTRIBS);
+  gl.linkProgram(program);
+  return { program, vs, fs, vp, fp, spec };
 }
 
 /**
- * Build a program. Throws ShaderError on a compile or link failure.
+ * With KHR_parallel_shader_compile: has the driver finished (asking does not wait)? Without it
+ * the answer is always yes, and finishProgram() then waits.
+ * @param {WebGL2RenderingContext} gl @param {PendingProgram} p @param {any} ext
+ */
+export function programSettled(gl, p, ext) {
+  return !ext || gl.getProgramParameter(p.program, ext.COMPLETION_STATUS_KHR);
+}
+
+/**
+ * Check a started program. Throws ShaderError naming the pass, the file and the failing line
+ * with the numbered source; the shaders are deleted either way.
+ * @param {WebGL2RenderingContext} gl @param {import('./tracker.js').Tracker} res @param {PendingProgram} p
+ * @returns {WebGLProgram}
+ */
+export function finishProgram(gl, res, p) {
+  const { program, vs, fs, vp, fp, spec } = p;
+  const linked = gl.getProgramParameter(program, gl.LINK_STATUS) || gl.isContextLost();
+  /** @type {ShaderError | null} */ let error = null;
+  if (!linked) {
+    for (const [sh, pre, file, stage] of /** @type {const} */ ([[vs, vp, spec.vert, 'vertex'], [fs, fp, spec.frag, 'fragment']])) {
+      if (error || gl.getShaderParameter(sh, gl.COMPILE_STATUS)) continue;
+      const log = gl.getShaderInfoLog(sh) || '(no info log)';
+      const marks = errorLines(log);
+      const first = [...marks][0];
+      const at = first && pre.lines[first - 1] ? pre.lines[first - 1] : { file, line: 0 };
+      const source = numberedSource(pre, marks);
+      error = new ShaderError(`${spec.pass}: ${stage} shader ${file} failed to compile at ${at.file}:${at.line}: ${log.trim().split('\n')[0]}\n${source}`,
+        { pass: spec.pass, file: at.file, log, source });
+    }
+    if (!error) {
+      const log = gl.getProgramInfoLog(program) || '(no info log)';
+      const source = `--- ${spec.vert}\n${numberedSource(vp, new Set())}\n--- ${spec.frag}\n${numberedSource(fp, new Set())}`;
+      error = new ShaderError(`${spec.pass}: program ${spec.vert} + ${spec.frag} failed to link: ${log.trim()}`,
+        { pass: spec.pass, file: `${spec.vert} + ${spec.frag}`, log, source });
+    }
+  }
+  // Shaders are not needed once linked; deleting them now keeps the object count honest.
+  gl.detachShader(program, vs); gl.detachShader(program, fs);
+  res.deleteShader(vs); res.deleteShader(fs);
+  if (error) { res.deleteProgram(program); throw error; }
+  return program;
+}
+
+/**
+ * Build a program, waiting for it. Throws ShaderError on a compile or link failure.
  * @param {WebGL2RenderingContext} gl @param {import('./tracker.js').Tracker} res @param {ProgramSpec} spec
  * @returns {WebGLProgram}
  */
 export function buildProgram(gl, res, spec) {
-  const defines = spec.defines || {};
-  const vp = preprocess(spec.vert, { ...spec.sources }, defines);
-  const fp = preprocess(spec.frag, { ...spec.sources }, defines);
-  const vs = compile(gl, res, gl.VERTEX_SHADER, vp, spec.pass, spec.vert);
-  const fs = compile(gl, res, gl.FRAGMENT_SHADER, fp, spec.pass, spec.frag);
-  const prog = res.program();
-  gl.attachShader(prog, vs);
-  gl.attachShader(prog, fs);
-  if (spec.varyings) gl.transformFeedbackVaryings(prog, spec.varyings, gl.INTERLEAVED_ATTRIBS);
-  gl.linkProgram(prog);
-  // Shaders are not needed once linked; deleting them now keeps the object count honest.
-  gl.detachShader(prog, vs); gl.detachShader(prog, fs);
-  res.deleteShader(vs); res.deleteShader(fs);
-  if (!gl.getProgramParameter(prog, gl.LINK_STATUS) && !gl.isContextLost()) {
-    const log = gl.getProgramInfoLog(prog) || '(no info log)';
-    res.deleteProgram(prog);
-    const source = `--- ${spec.vert}\n${numberedSource(vp, new Set())}\n--- ${spec.frag}\n${numberedSource(fp, new Set())}`;
-    throw new ShaderError(`${spec.pass}: program ${spec.vert} + ${spec.frag} failed to link: ${log.trim()}`,
-      { pass: spec.pass, file: `${spec.vert} + ${spec.frag}`, log, source });
-  }
-  return prog;
+  return finishProgram(gl, res, startProgram(gl, res, spec));
 }
 
 /**
