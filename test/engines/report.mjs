@@ -69,6 +69,7 @@ function crossEngine(rows) {
 }
 
 function markdown() {
+  const issues = facts.knownIssues || [];
   const rows = ORDER.map((k) => facts.engines[k]).filter(Boolean), ran = rows.filter((e) => !e.skipped);
   const tol = facts.tolerance;
   const table = [
@@ -117,25 +118,31 @@ scenes and applies the same checks; only the driver differs. In every engine and
   <= 1/255 on >= 99.99 % identical pixels; measured: max difference ${bruteMax}, ${bruteDiff} differing pixels in total);
 - the GPU cluster lists, read back, equal the CPU reference: 0 false negatives, ascending; the
   false-positive ratio (GPU pairs / exact pairs) is in the table;
-- no pixel is NaN or infinite (the clustered pass rendered once more into an RGBA32F target),
-  except where the known library bug below makes them;
+- no pixel is NaN or infinite (the clustered pass rendered once more into an RGBA32F target)${issues.length ? ', except where the known library bug below makes them' : ''};
 - gl.getError() is NO_ERROR after the scene (the library runs with \`checkErrors: true\`);
 - the image matches its golden PNG: pixelmatch threshold ${tol.threshold} (OKLab HyAB distance, anti-aliased
   pixels not excused), at most ${100 * tol.maxFraction} % of the pixels mismatching. ${goldens}
 
-Measured between engines (clustered images; scenes with the known bug left out): ${crossEngine(ran).join('; ')}. SwiftShader and Mesa llvmpipe
+Measured between engines (clustered images${issues.length ? '; scenes with the known bug left out' : ''}): ${crossEngine(ran).join('; ')}. SwiftShader and Mesa llvmpipe
 rasterize sub-pixel geometry (distant box edges) differently and round lighting by 1-2 LSB;
 the golden tolerance covers that, and nothing more.
 
 Time per engine (launch + ${names.length + 1} tests, on 2 shared cores): ${timing}.
 
-## Library bug found by this suite (not fixed yet)
+## Library bugs found by this suite
 
-${(facts.knownIssues || []).map((k) => `- **${k.id}** (${k.engines.join(', ')}; scenes ${k.scenes.join(', ')}): ${k.what}`).join('\n') || 'none'}
+- **brdf-pow-negative-nan** (fixed): with a light at the eye, \`glsl/brdf.glsl\` raised a
+  slightly negative base to the 5th power (\`pow(1.0 - VdotH, 5.0)\`, VdotH rounding to 1 + ulp);
+  Mesa llvmpipe returns NaN there (black pixels in Firefox and WebKit), SwiftShader a finite value,
+  so Chromium-only tests never saw it. VdotH and NdotH are now clamped to [0, 1].
+${issues.length ? `
+Open:
 
-Its scenes still pass every exact check; the suite asserts that the NaN pixels are still there
-(so the fix is noticed) and leaves only those pixels out of the golden comparison.
+${issues.map((k) => `- **${k.id}** (${k.engines.join(', ')}; scenes ${k.scenes.join(', ')}): ${k.what}`).join('\n')}
 
+Their scenes still pass every exact check; the suite asserts that the NaN pixels are still there
+(so a fix is noticed) and leaves only those pixels out of the golden comparison.
+` : ''}
 ## Per scene
 
 ${per.join('\n')}
