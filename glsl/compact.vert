@@ -10,6 +10,7 @@
 #include "masks"
 #include "tests"
 #include "boundsRecord"
+#include "depth"
 
 CL_RECORD_OUTPUTS
 
@@ -33,7 +34,13 @@ void main() {
   uvec4 rec[CL_RECORD_TEXELS];
   for (int k = 0; k < CL_RECORD_TEXELS; k++) rec[k] = uvec4(0u);
   uint count = 0u;
-  for (int g = 0; g < clCounts.z; g++) {
+  int groups = clCounts.z;
+#if CL_DEPTH_CULLING
+  // A cluster whose depths hold none of the tile's geometry needs no list: skip all its work.
+  vec2 tr = clTileDepthRange(t);
+  if (depths.x > tr.y * (1.0 + CL_D_REL) || (depths.y >= 0.0 && depths.y < tr.x * (1.0 - CL_D_REL))) groups = 0;
+#endif
+  for (int g = 0; g < groups; g++) {
     uint words = clGroupWords(t, s, g);
     while (words != 0u) {
       uint wb = clLowestBit(words);

@@ -1,21 +1,33 @@
 // The cluster grid in float32: the formulas of src/grid.js (the float64 reference), in step.
 uniform ivec4 clGrid;    // tilesX, tilesY, slices, tileSize (pixels)
 uniform vec4 clScreen;   // width, height (pixels), near, far
-uniform vec4 clSlicing;  // sliceNear, sliceScale = (S-1)/log2(far/sliceNear), log2(sliceNear), 0
+uniform vec4 clSlicing;  // sliceNear, sliceScale = (S-1)/log2(far/sliceNear), log2(sliceNear), far
 uniform vec4 clProj;     // p00, p11, p02, p12 (x_ndc = p00 * x/d - p02, d = -z_view)
+uniform ivec4 clCounts;  // light count, active mask words, active occupancy groups, LOD pixels (0: off)
+
+#if CL_DEPTH_CULLING
+// Depth-aware culling adapts the slicing to the depth range the scene actually shows. Only the
+// GPU knows that range (nothing is read back), so the depthBounds pass writes the slicing here.
+uniform highp usampler2D clSlicingTex; // float bits
+vec4 clSlicingNow() { return uintBitsToFloat(texelFetch(clSlicingTex, ivec2(0), 0)); }
+#else
+vec4 clSlicingNow() { return clSlicing; }
+#endif
 
 // Slice of view depth d. NaN, d < sliceNear -> 0; beyond far -> last slice.
 int clSliceOfDepth(float d) {
-  if (clGrid.z == 1 || !(d >= clSlicing.x)) return 0;
-  float t = floor((log2(d) - clSlicing.z) * clSlicing.y);
+  vec4 sl = clSlicingNow();
+  if (clGrid.z == 1 || !(d >= sl.x)) return 0;
+  float t = floor((log2(d) - sl.z) * sl.y);
   t = t >= 0.0 ? min(t, float(clGrid.z)) : 0.0; // keeps int() defined for Inf
   return min(clGrid.z - 1, 1 + int(t));
 }
 
 // View-depth interval [d0, d1) of slice s; d1 < 0 means open (the last slice).
 vec2 clSliceDepthRange(int s) {
-  float d0 = s == 0 ? clScreen.z : exp2(clSlicing.z + float(s - 1) / clSlicing.y);
-  float d1 = s == clGrid.z - 1 ? -1.0 : exp2(clSlicing.z + float(s) / clSlicing.y);
+  vec4 sl = clSlicingNow();
+  float d0 = s == 0 ? clScreen.z : exp2(sl.z + float(s - 1) / sl.y);
+  float d1 = s == clGrid.z - 1 ? -1.0 : exp2(sl.z + float(s) / sl.y);
   return vec2(d0, d1);
 }
 

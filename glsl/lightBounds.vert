@@ -48,6 +48,9 @@ void main() {
   x0 -= clPixelMargin(x0); x1 += clPixelMargin(x1);
   y0 -= clPixelMargin(y0); y1 += clPixelMargin(y1);
   if (x1 < 0.0 || x0 > clScreen.x || y1 < 0.0 || y0 > clScreen.y) return;
+  // Light level of detail (off when clCounts.w == 0): a light whose whole volume covers fewer
+  // than clCounts.w pixels across is skipped; its few pixels lose its light (the declared error).
+  if (clCounts.w > 0 && max(x1 - x0, y1 - y0) < float(clCounts.w)) return;
   float T = float(clGrid.w);
   vec2 tmax = vec2(clGrid.xy - 1);
   bRect = vec4(clamp(floor(vec2(x0, y0) / T), vec2(0.0), tmax), clamp(floor(vec2(x1, y1) / T), vec2(0.0), tmax));

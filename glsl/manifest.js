@@ -6,6 +6,9 @@ import brdf from './brdf.glsl?raw';
 import clustered from './clustered.glsl?raw';
 import common from './common.glsl?raw';
 import compactVert from './compact.vert?raw';
+import depth from './depth.glsl?raw';
+import depthSlicingFrag from './depthSlicing.frag?raw';
+import depthTilesFrag from './depthTiles.frag?raw';
 import discardFrag from './discard.frag?raw';
 import fullscreenVert from './fullscreen.vert?raw';
 import grid from './grid.glsl?raw';
@@ -22,7 +25,8 @@ import tileMaskFrag from './tileMask.frag?raw';
 
 /** All GLSL sources by the name `#include` and the passes use. */
 export const sources = Object.freeze({
-  bounds, boundsRecord, brdf, clustered, common, grid, lights, masks, tests,
+  bounds, boundsRecord, brdf, clustered, common, depth, grid, lights, masks, tests,
+  'depthTiles.frag': depthTilesFrag, 'depthSlicing.frag': depthSlicingFrag,
   'compact.vert': compactVert, 'discard.frag': discardFrag, 'fullscreen.vert': fullscreenVert,
   'lightBounds.vert': lightBoundsVert, 'lightRaster.vert': lightRasterVert, 'occupancy.frag': occupancyFrag,
   'selfTest.vert': selfTestVert, 'selfTest.frag': selfTestFrag, 'sliceMask.frag': sliceMaskFrag,

@@ -9,7 +9,6 @@ uniform highp sampler2D clSliceMask;
 uniform highp usampler2D clTileOcc;
 uniform highp usampler2D clSliceOcc;
 uniform ivec4 clMaskLayout; // blocks per row: tile mask, slice mask, tile occupancy, slice occupancy
-uniform ivec4 clCounts;     // light count, active words, active occupancy groups, 0
 
 #define CL_BITS_PER_TEXEL (4 * CL_BITS)
 

@@ -24,7 +24,7 @@ export function createCompactPass(gl, ctx) {
       CL_RECORD_WRITE: names.map((n, k) => `${n} = rec[${k}];`).join(' '),
     },
   });
-  const locs = locate(gl, program, ['clTileMask', 'clSliceMask', 'clTileOcc', 'clSliceOcc', 'clBounds']);
+  const locs = locate(gl, program, ['clTileMask', 'clSliceMask', 'clTileOcc', 'clSliceOcc', 'clBounds', 'clTileDepth', 'clSlicingTex']);
   const vao = res.vertexArray();
   /** @type {{buffer: WebGLBuffer, tf: WebGLTransformFeedback} | null} */ let target = null;
   /** @type {WebGLTexture | null} */ let texture = null;
@@ -49,13 +49,14 @@ export function createCompactPass(gl, ctx) {
     },
     /**
      * @param {import('../src/gl/uniforms.js').FrameUniforms} u @param {number} clusters
-     * @param {{tileMask: WebGLTexture, sliceMask: WebGLTexture, tileOcc: WebGLTexture, sliceOcc: WebGLTexture, bounds: WebGLTexture}} t
+     * @param {{tileMask: WebGLTexture, sliceMask: WebGLTexture, tileOcc: WebGLTexture, sliceOcc: WebGLTexture, bounds: WebGLTexture,
+     *          tileDepth: WebGLTexture, slicing: WebGLTexture}} t
      */
     run(u, clusters, t) {
       gl.useProgram(program);
       applyFrame(gl, locs, u);
       bindTextures(gl, [[locs.clTileMask, t.tileMask], [locs.clSliceMask, t.sliceMask],
-        [locs.clTileOcc, t.tileOcc], [locs.clSliceOcc, t.sliceOcc], [locs.clBounds, t.bounds]]);
+        [locs.clTileOcc, t.tileOcc], [locs.clSliceOcc, t.sliceOcc], [locs.clBounds, t.bounds], [locs.clTileDepth, t.tileDepth], [locs.clSlicingTex, t.slicing]]);
       gl.bindVertexArray(vao);
       withFeedback(gl, /** @type {any} */ (target), () => gl.drawArrays(gl.POINTS, 0, clusters));
       gl.bindVertexArray(null);

@@ -4,6 +4,7 @@
 
 import { BOUNDS_FLOATS, BOUNDS_PER_ROW } from '../src/layout.js';
 import { buildProgram } from '../src/gl/program.js';
+import { bindTextures } from '../src/gl/state.js';
 import { applyFrame, copyBufferToTexture, feedbackTarget, locate, storageTexture, withFeedback } from '../src/gl/uniforms.js';
 
 /**
@@ -23,7 +24,7 @@ export function createLightBoundsPass(gl, ctx) {
     pass: 'lightBounds', vert: 'lightBounds.vert', frag: 'discard.frag', sources: ctx.sources, defines: ctx.defines,
     varyings: ['bSphere', 'bRect', 'bSlices', 'bApex', 'bAxis'],
   });
-  const locs = locate(gl, program, ['clLights']);
+  const locs = locate(gl, program, ['clLights', 'clSlicingTex']);
   const vao = res.vertexArray();
   const target = feedbackTarget(gl, res, rows * BOUNDS_PER_ROW * BOUNDS_FLOATS * 4);
   const texture = storageTexture(gl, res, gl.RGBA32F, 5 * BOUNDS_PER_ROW, rows);
@@ -37,14 +38,12 @@ export function createLightBoundsPass(gl, ctx) {
     resize() {},
     /**
      * @param {import('../src/gl/uniforms.js').FrameUniforms} u
-     * @param {WebGLTexture} lightTexture @param {number} count
+     * @param {WebGLTexture} lightTexture @param {number} count @param {WebGLTexture} slicing (depth culling)
      */
-    run(u, lightTexture, count) {
+    run(u, lightTexture, count, slicing) {
       gl.useProgram(program);
       applyFrame(gl, locs, u);
-      gl.activeTexture(gl.TEXTURE0);
-      gl.bindTexture(gl.TEXTURE_2D, lightTexture);
-      gl.uniform1i(locs.clLights, 0);
+      bindTextures(gl, [[locs.clLights, lightTexture], [locs.clSlicingTex, slicing]]);
       gl.bindVertexArray(vao);
       withFeedback(gl, target, () => gl.drawArrays(gl.POINTS, 0, count));
       gl.bindVertexArray(null);

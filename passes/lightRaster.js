@@ -4,6 +4,7 @@
 // each (light, texel) pair is written at most once; src/selfTest.js checks that on the device.
 
 import { buildProgram } from '../src/gl/program.js';
+import { bindTextures } from '../src/gl/state.js';
 import { applyFrame, locate, targetSet } from '../src/gl/uniforms.js';
 
 /**
@@ -18,7 +19,7 @@ export function createLightRasterPass(gl, ctx) {
     sources: ctx.sources, defines: { ...ctx.defines, CL_SLICE_MASK: slice },
   });
   const programs = [build(false), build(true)];
-  const locs = programs.map((p) => locate(gl, p, ['clBounds', 'clRasterLayout', 'clTarget']));
+  const locs = programs.map((p) => locate(gl, p, ['clBounds', 'clRasterLayout', 'clTarget', 'clTileDepth', 'clSlicingTex']));
   const vao = res.vertexArray();
   const targets = targetSet(gl, res);
 
@@ -35,8 +36,9 @@ export function createLightRasterPass(gl, ctx) {
     },
     /**
      * @param {import('../src/gl/uniforms.js').FrameUniforms} u @param {WebGLTexture} bounds @param {number} count
+     * @param {{tileDepth: WebGLTexture, slicing: WebGLTexture}} depth (depth culling)
      */
-    run(u, bounds, count) {
+    run(u, bounds, count, depth) {
       gl.bindVertexArray(vao);
       gl.blendEquation(gl.FUNC_ADD);
       gl.blendFunc(gl.ONE, gl.ONE);
@@ -48,9 +50,7 @@ export function createLightRasterPass(gl, ctx) {
         gl.enable(gl.BLEND);
         gl.useProgram(programs[k]);
         applyFrame(gl, locs[k], u);
-        gl.activeTexture(gl.TEXTURE0);
-        gl.bindTexture(gl.TEXTURE_2D, bounds);
-        gl.uniform1i(locs[k].clBounds, 0);
+        bindTextures(gl, [[locs[k].clBounds, bounds], [locs[k].clTileDepth, depth.tileDepth], [locs[k].clSlicingTex, depth.slicing]]);
         gl.uniform4iv(locs[k].clRasterLayout, t.layout);
         gl.uniform2f(locs[k].clTarget, t.w, t.h);
         gl.drawArraysInstanced(gl.TRIANGLE_STRIP, 0, 4, count);

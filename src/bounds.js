@@ -83,6 +83,7 @@ export function lightBounds(g, l) {
   const x0 = pixelOfSlopeX(g, bx[0]), x1 = pixelOfSlopeX(g, bx[1]);
   const y0 = pixelOfSlopeY(g, by[0]), y1 = pixelOfSlopeY(g, by[1]);
   if (x1 < 0 || x0 > g.width || y1 < 0 || y0 > g.height) return { visible: false };
+  if (g.lodPixels > 0 && Math.max(x1 - x0, y1 - y0) < g.lodPixels) return { visible: false }; // light LOD
   const T = g.tileSize;
   /** @param {number} v @param {number} n */
   const clampT = (v, n) => Math.min(n - 1, Math.max(0, Math.floor(v / T)));

@@ -21,16 +21,17 @@ export function chunkSource(sources, defines) {
  * be in use). Returns the next free texture unit.
  * @param {WebGL2RenderingContext} gl @param {WebGLProgram} program @param {Record<string, any>} values
  * @param {WeakMap<WebGLProgram, Record<string, WebGLUniformLocation | null>>} cache @param {number} firstUnit
+ * @param {string[]} [textures] the sampler uniforms, in unit order
  */
-export function bindChunkUniforms(gl, program, values, cache, firstUnit) {
+export function bindChunkUniforms(gl, program, values, cache, firstUnit, textures = CHUNK_TEXTURES) {
   let locs = cache.get(program);
   if (!locs) {
     locs = {};
-    for (const n of [...Object.keys(FRAME_UNIFORMS), ...CHUNK_TEXTURES]) locs[n] = gl.getUniformLocation(program, n);
+    for (const n of [...Object.keys(FRAME_UNIFORMS), ...textures]) locs[n] = gl.getUniformLocation(program, n);
     cache.set(program, locs);
   }
   let unit = firstUnit;
-  for (const n of CHUNK_TEXTURES) {
+  for (const n of textures) {
     gl.activeTexture(gl.TEXTURE0 + unit);
     gl.bindTexture(gl.TEXTURE_2D, values[n]);
     gl.uniform1i(locs[n], unit);

@@ -21,7 +21,8 @@ import { BOUNDS_FLOATS, computeLayout, memoryOf } from './layout.js';
 import { parseOptions } from './options.js';
 import { createLightStore } from './lightStore.js';
 import { createPipeline } from './pipeline.js';
-import { decodeBounds, decodeRecords, readBufferAsync } from './readback.js';
+import { debugReadback } from './debugReadback.js';
+import { createDepthPrepass } from './depthPrepass.js';
 import { viewLights } from './reference.js';
 
 /**
@@ -52,15 +53,16 @@ export function createClusteredLighting(gl, options) {
   const maxTf = gl.getParameter(gl.MAX_TRANSFORM_FEEDBACK_INTERLEAVED_COMPONENTS);
   const maxTex = gl.getParameter(gl.MAX_TEXTURE_SIZE);
   const o = parseOptions(options, maxTf);
-  const { maxLights, tileSize, slices, capacity, occupancy, checkErrors, gpuTimers } = o;
+  const { maxLights, tileSize, slices, capacity, occupancy, checkErrors, gpuTimers, depthCulling } = o;
   const wanted = o.maskFormat;
-  let culling = o.culling;
+  let culling = o.culling, lodPixels = o.lodPixels;
 
   const res = createTracker(gl);
   const u = emptyFrameUniforms();
   const programCache = new WeakMap();
   /** @type {ReturnType<typeof createPipeline>} */ let pipe;
   const store = createLightStore(gl, res, maxLights);
+  const prepass = createDepthPrepass(gl, res);
   /** @type {unknown} */ let restoreError = null;
   /** @type {import('./layout.js').Layout | null} */ let layout = null;
   /** @type {{texture: WebGLTexture | null, buffer: WebGLBuffer | null, count: number} | null} */ let gpuLights = null;
@@ -76,10 +78,10 @@ export function createClusteredLighting(gl, options) {
 
   /** Choose the mask format (self-test) and build every GL object. */
   function build() {
-    const snap = saveState(gl);
+    const snap = saveState(gl, true); // creation: exact restore, a one-time cost
     try {
       baseState(gl);
-      pipe = createPipeline(gl, res, { wanted, capacity, occupancy, maxLights, checkErrors, gpuTimers });
+      pipe = createPipeline(gl, res, { wanted, capacity, occupancy, maxLights, checkErrors, gpuTimers, depthCulling });
       store.allocate(); // (re)uploads every light from the CPU copy at the next update()
       if (layout) pipe.resize(layout);
       stale = true;
@@ -87,7 +89,7 @@ export function createClusteredLighting(gl, options) {
       res.disposeAll();
       throw e;
     } finally {
-      restoreState(gl, snap);
+      restoreState(gl, snap, res.released);
     }
   }
 
@@ -154,6 +156,13 @@ export function createClusteredLighting(gl, options) {
     getLight(i) { return store.get(i); },
 
     /**
+     * Light level of detail: skip lights whose volume projects narrower than n pixels (0: off).
+     * @param {number} n
+     */
+    setLodPixels(n) { alive(); lodPixels = check.int('lodPixels', n, 0, 4096); },
+    get lodPixels() { return lodPixels; },
+
+    /**
      * Switch between GPU culling and the CPU reference culler (the classic approach).
      * @param {'gpu' | 'cpu'} mode
      */
@@ -202,12 +211,12 @@ export function createClusteredLighting(gl, options) {
       layout = L;
       size = [width, height];
       if (gl.isContextLost()) return;
-      const snap = saveState(gl);
+      const snap = saveState(gl, o.preserveAll);
       try {
         stale = true;
         pipe.resize(L);
       } finally {
-        restoreState(gl, snap);
+        restoreState(gl, snap, res.released);
       }
     },
 
@@ -219,7 +228,8 @@ export function createClusteredLighting(gl, options) {
      */
     update(camera) {
       alive();
-      const { view, projection, near, far } = checkCamera(camera);
+      const { view, projection, near, far, depth } = checkCamera(camera);
+      if (depth && depthCulling === 'off') throw new TypeError('camera.depth: create with depthCulling "behind" or "range" to use the scene depth');
       if (!layout) {
         if (!(gl.drawingBufferWidth > 0 && gl.drawingBufferHeight > 0)) {
           throw new RangeError(`update: no resize() yet and the drawing buffer is ${gl.drawingBufferWidth}x${gl.drawingBufferHeight} ` +
@@ -228,7 +238,7 @@ export function createClusteredLighting(gl, options) {
         api.resize(gl.drawingBufferWidth, gl.drawingBufferHeight);
       }
       const L = /** @type {import('./layout.js').Layout} */ (layout);
-      const g = makeGrid({ width: size[0], height: size[1], tileSize, slices, near, far, sliceNear: o.sliceNear, projection });
+      const g = makeGrid({ width: size[0], height: size[1], tileSize, slices, near, far, sliceNear: o.sliceNear, projection, lodPixels });
       const rel = mat4.translate(new Float64Array(16), /** @type {any} */ (view), /** @type {any} */ (store.origin));
       const count = api.lightCount;
       features = { spots: gpuLights ? true : store.hasSpots(), overflow: count > capacity };
@@ -237,15 +247,15 @@ export function createClusteredLighting(gl, options) {
       lastCount = count;
       frames++;
       // Same camera, grid, lights and mode as the last frame: its lists are still right.
-      // (GPU-resident lights may have changed without us knowing, so they always run.)
+      // (GPU-resident lights and a depth texture may have changed without us knowing: they always run.)
       const key = [...u.clGrid, ...u.clScreen, ...u.clSlicing, ...u.clProj, ...u.clView, ...u.clCounts, culling === 'cpu' ? 1 : 0];
-      if (!stale && !gpuLights && !store.dirty && lastKey && key.every((v, i) => v === /** @type {number[]} */ (lastKey)[i])) {
+      if (!stale && !gpuLights && !depth && !store.dirty && lastKey && key.every((v, i) => v === /** @type {number[]} */ (lastKey)[i])) {
         skipped++;
         return;
       }
       lastKey = null;
       if (gl.isContextLost()) return;
-      const snap = saveState(gl);
+      const snap = saveState(gl, o.preserveAll);
       try {
         baseState(gl);
         gl.activeTexture(gl.TEXTURE0);
@@ -254,12 +264,12 @@ export function createClusteredLighting(gl, options) {
           cpuRecordWords = pipe.runCpu(u, g, viewLights(rel, store.data, count), capacity).records;
         } else {
           cpuRecordWords = null;
-          pipe.run(u, g.clusterCount, lightTexture, count);
+          pipe.run(u, g.clusterCount, lightTexture, count, depth, projection);
         }
         lastKey = key;
         stale = false;
       } finally {
-        restoreState(gl, snap);
+        restoreState(gl, snap, res.released);
       }
     },
 
@@ -277,7 +287,7 @@ export function createClusteredLighting(gl, options) {
       return {
         ...u, clLights: gpuLights && gpuLights.texture ? gpuLights.texture : store.texture,
         clRecords: pipe.records, clTileMask: pipe.tileMask, clSliceMask: pipe.sliceMask,
-        clTileOcc: pipe.tileOcc, clSliceOcc: pipe.sliceOcc,
+        clTileOcc: pipe.tileOcc, clSliceOcc: pipe.sliceOcc, ...(depthCulling !== 'off' ? { clSlicingTex: pipe.slicing } : {}),
       };
     },
 
@@ -294,41 +304,28 @@ export function createClusteredLighting(gl, options) {
      */
     bindUniforms(program, firstUnit = 0) {
       alive();
-      return bindChunkUniforms(gl, program, api.uniforms, programCache, firstUnit);
+      return bindChunkUniforms(gl, program, api.uniforms, programCache, firstUnit, api.textureUniforms);
     },
 
     /** GLSL ES 3.00 forward chunk for this configuration (paste after #version and precision). */
     get glsl() { return chunkSource(sources, pipe.defines); },
 
     /** Names of the chunk's sampler uniforms (for applications that assign units themselves). */
-    textureUniforms: CHUNK_TEXTURES,
+    textureUniforms: depthCulling !== 'off' ? [...CHUNK_TEXTURES, 'clSlicingTex'] : CHUNK_TEXTURES,
+
+    ...debugReadback(gl, res, () => ({ pipe, grid, layout, capacity, culling, frame: frames, lightCount: lastCount, cpuRecordWords }), alive),
 
     /**
-     * Read this frame's cluster records back, asynchronously (GPU copy + fence + poll).
-     * @returns {Promise<ReturnType<typeof decodeRecords> & {grid: import('./grid.js').Grid, frame: number, lightCount: number}>}
+     * Run a depth pre-pass into the module's own depth texture (the shaded viewport's size):
+     * clears it, turns on depth testing with colour writes off, calls draw(gl) for you to draw
+     * your opaque geometry (a depth-only program is cheapest), restores your state, and returns
+     * what update() takes as camera.depth. reversed: clear to 0 and keep the nearer GREATER depth.
+     * @param {(gl: WebGL2RenderingContext) => void} draw @param {{reversed?: boolean}} [opt]
      */
-    async readClusters() {
+    depthPrepass(draw, opt) {
       alive();
-      if (!grid || !layout) throw new StateError('readClusters: call update() first');
-      const g = grid, L = layout, frame = frames, lightCount = lastCount;
-      const bytes = g.clusterCount * L.recordTexels * 16;
-      const words = cpuRecordWords ? cpuRecordWords.slice(0, bytes / 4)
-        : lightCount === 0 ? new Uint32Array(bytes / 4)
-          : await readBufferAsync(gl, res, /** @type {WebGLBuffer} */ (pipe.recordsBuffer), bytes);
-      return { ...decodeRecords(words, g.clusterCount, L.recordTexels, capacity), grid: g, frame, lightCount };
-    },
-
-    /**
-     * Read this frame's light bounds back, asynchronously: per light the view-space bounding
-     * sphere (radius with the GPU margins), tile rectangle and slice range, or visible=false.
-     * @returns {Promise<{visible: boolean, sphere: number[], rect: number[], slices: number[]}[]>}
-     */
-    async readBounds() {
-      alive();
-      if (culling === 'cpu') throw new StateError('readBounds: culling is "cpu", the bounds pass did not run');
-      const n = lastCount;
-      if (!grid || n === 0) return [];
-      return decodeBounds(await readBufferAsync(gl, res, pipe.boundsBuffer, n * BOUNDS_FLOATS * 4), n);
+      if (!layout) throw new StateError('depthPrepass: call resize(width, height) first');
+      return prepass.run(size[0], size[1], draw, check.options('depthPrepass', opt, { reversed: false }).reversed);
     },
 
     /**

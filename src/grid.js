@@ -39,6 +39,7 @@ import * as check from './check.js';
  * @property {number} sliceScale (S-1) / log2(far / sliceNear)
  * @property {number} clusterCount tilesX * tilesY * slices
  * @property {ProjectionParams} proj
+ * @property {number} lodPixels light level of detail: lights narrower than this many pixels are skipped (0: off)
  */
 
 /**
@@ -91,7 +92,7 @@ export function defaultSliceNear(near, far) {
 /**
  * Build a grid. All numbers are checked; the error names the bad value.
  * @param {{width: number, height: number, tileSize: number, slices: number, near: number, far: number,
- *          sliceNear?: number | null, projection: ArrayLike<number>}} p
+ *          sliceNear?: number | null, projection: ArrayLike<number>, lodPixels?: number}} p
  * @returns {Grid}
  */
 export function makeGrid(p) {
@@ -110,6 +111,7 @@ export function makeGrid(p) {
     width, height, tileSize, tilesX, tilesY, slices, near, far, sliceNear,
     sliceScale: slices > 1 && ratio > 0 ? (slices - 1) / ratio : 0,
     clusterCount: tilesX * tilesY * slices, proj,
+    lodPixels: check.int('lodPixels', p.lodPixels ?? 0, 0, 4096),
   };
 }
 

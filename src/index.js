@@ -10,6 +10,6 @@ export {
   tileOfPixel, clusterIndex, clusterCoords, tileSlopes, slopeOfPixelX, slopeOfPixelY, pixelOfSlopeX, pixelOfSlopeY,
 } from './grid.js';
 export { axisSlopeBounds, lightBounds, spotSphere, tileCone, sphereMeetsCone, lightMeetsCluster } from './bounds.js';
-export { viewLights, referenceCull, compareLists } from './reference.js';
+export { viewLights, referenceCull, compareLists, tileDepthRange } from './reference.js';
 export { mulberry32 } from './selfTest.js';
 export { shadeLight64, shadeAll64 } from './shadeReference.js';

@@ -20,13 +20,23 @@ import { MAX_LIGHTS } from './layout.js';
  *   This waits for the GPU; leave it off outside tests (default false)
  * @property {boolean} [gpuTimers] time each pass with EXT_disjoint_timer_query_webgl2 where present; results
  *   arrive frames later in `gpuTimes` (polled, never waited for) (default false)
+ * @property {'off' | 'behind' | 'range'} [depthCulling] use the scene's depth (camera.depth in update()): per-tile depth
+ *   ranges cull lights and skip empty clusters, and the slicing adapts to the visible depths, all on the GPU.
+ *   'behind' culls only what lies behind the opaque depth (transparent surfaces stay right); 'range' also what lies
+ *   in front of it (only for shading opaque surfaces) (default 'off')
+ * @property {number} [lodPixels] light level of detail, off by default: a light whose volume projects narrower than
+ *   this many pixels is skipped (its few pixels lose its light). 0..4096 (default 0: off)
+ * @property {'bindings' | 'all'} [preserveState] what update() gives back: 'bindings' restores every binding, enable,
+ *   viewport, texture unit and unpack flag it touches and leaves blendFunc ONE/ZERO, blendEquation FUNC_ADD, colorMask
+ *   all true and UNPACK_ROW_LENGTH 0 (the GL defaults: reading them back is a synchronous round trip in Chromium);
+ *   'all' reads and restores those too, at that cost (default 'bindings')
  * @property {'gpu' | 'cpu'} [culling] 'gpu': the passes build the lists; 'cpu': the float64 reference culler
  *   builds them on the CPU and uploads them (the classic approach, for comparison; same shading) (default 'gpu')
  */
 
 /** @type {Required<ClusteredLightingOptions>} */
 export const DEFAULT_OPTIONS = Object.freeze({
-  maxLights: 1024, tileSize: 32, slices: 24, sliceNear: null, maxLightsPerCluster: 126, maskFormat: 'auto', occupancy: true, checkErrors: false, gpuTimers: false, culling: 'gpu',
+  maxLights: 1024, tileSize: 32, slices: 24, sliceNear: null, maxLightsPerCluster: 126, maskFormat: 'auto', occupancy: true, checkErrors: false, gpuTimers: false, depthCulling: 'off', lodPixels: 0, preserveState: 'bindings', culling: 'gpu',
 });
 
 /**
@@ -47,5 +57,8 @@ export function parseOptions(options, maxTf) {
     checkErrors: check.bool('checkErrors', o.checkErrors),
     gpuTimers: check.bool('gpuTimers', o.gpuTimers),
     culling: check.oneOf('culling', o.culling, /** @type {const} */ (['gpu', 'cpu'])),
+    lodPixels: check.int('lodPixels', o.lodPixels, 0, 4096),
+    preserveAll: check.oneOf('preserveState', o.preserveState, /** @type {const} */ (['bindings', 'all'])) === 'all',
+    depthCulling: check.oneOf('depthCulling', o.depthCulling, /** @type {const} */ (['off', 'behind', 'range'])),
   };
 }

@@ -4,6 +4,7 @@
 
 import { sources } from '../glsl/manifest.js';
 import { createCompactPass } from '../passes/compact.js';
+import { createDepthBoundsPass } from '../passes/depthBounds.js';
 import { createLightBoundsPass } from '../passes/lightBounds.js';
 import { createLightRasterPass } from '../passes/lightRaster.js';
 import { createOccupancyPass } from '../passes/occupancy.js';
@@ -16,7 +17,7 @@ import { createPassTimers } from './timers.js';
 /**
  * @param {WebGL2RenderingContext} gl @param {import('./gl/tracker.js').Tracker} res
  * @param {{wanted: 'auto' | 'rgba8' | 'float', capacity: number, occupancy: boolean, maxLights: number,
- *          checkErrors: boolean, gpuTimers: boolean}} o
+ *          checkErrors: boolean, gpuTimers: boolean, depthCulling: 'off' | 'behind' | 'range'}} o
  */
 export function createPipeline(gl, res, o) {
   /** @type {Record<string, {ok: boolean, reason: string}>} */ const selfTest = {};
@@ -37,12 +38,15 @@ export function createPipeline(gl, res, o) {
     CL_LIGHTS_PER_ROW: LIGHTS_PER_ROW, CL_BOUNDS_PER_ROW: BOUNDS_PER_ROW, CL_BITS: mask.bits, CL_MASK_FLOAT: mask.float,
     CL_RECORD_TEXELS: recordTexels, CL_CAPACITY: o.capacity, CL_OCCUPANCY: o.occupancy,
     CL_SPOTS: true, CL_OVERFLOW: true, // the general forward chunk; variants switch these off
+    CL_DEPTH_CULLING: ['off', 'behind', 'range'].indexOf(o.depthCulling),
   };
   const ctx = { res, sources, defines };
   const bounds = createLightBoundsPass(gl, { ...ctx, maxLights: o.maxLights });
   const raster = createLightRasterPass(gl, { ...ctx, mask });
   const occupancy = createOccupancyPass(gl, { ...ctx, enabled: o.occupancy });
   const compact = createCompactPass(gl, { ...ctx, recordTexels });
+  const depthPass = createDepthBoundsPass(gl, { ...ctx, enabled: o.depthCulling !== 'off' });
+  const passes = [depthPass, bounds, raster, occupancy, compact];
   const timers = createPassTimers(gl, res, o.gpuTimers);
   /** @type {import('./layout.js').Layout | null} */ let layout = null;
 
@@ -71,26 +75,32 @@ export function createPipeline(gl, res, o) {
     get sliceMask() { return raster.sliceMask; },
     get tileOcc() { return occupancy.tileOcc; },
     get sliceOcc() { return occupancy.sliceOcc; },
+    get tileDepth() { return depthPass.tileDepth; },
+    get slicing() { return depthPass.slicing; },
+    get depthFramebuffers() { return depthPass.framebuffers; },
     /** @param {import('./layout.js').Layout} L */
     resize(L) {
       layout = L;
-      for (const p of [bounds, raster, occupancy, compact]) p.resize(L);
+      for (const p of passes) p.resize(L);
     },
     /**
      * The GPU frame: bounds, masks, occupancy, compaction.
      * @param {import('./gl/uniforms.js').FrameUniforms} u @param {number} clusters
      * @param {() => WebGLTexture} lights uploads what changed, returns the light texture @param {number} count
+     * @param {import('../passes/depthBounds.js').DepthInput | null} depth @param {ArrayLike<number>} projection
      */
-    run(u, clusters, lights, count) {
+    run(u, clusters, lights, count, depth, projection) {
       timers.begin();
       /** @type {WebGLTexture} */ let tex = /** @type {any} */ (null);
       step('upload', () => { tex = lights(); });
+      if (o.depthCulling !== 'off') step('depthBounds', () => depthPass.run(u, depth, projection));
       if (count > 0) {
-        step('lightBounds', () => bounds.run(u, tex, count));
-        step('lightRaster', () => raster.run(u, bounds.texture, count));
+        const d = { tileDepth: depthPass.tileDepth, slicing: depthPass.slicing };
+        step('lightBounds', () => bounds.run(u, tex, count, d.slicing));
+        step('lightRaster', () => raster.run(u, bounds.texture, count, d));
         step('occupancy', () => occupancy.run(u, raster.tileMask, raster.sliceMask));
         step('compact', () => compact.run(u, clusters, {
-          tileMask: raster.tileMask, sliceMask: raster.sliceMask, tileOcc: occupancy.tileOcc, sliceOcc: occupancy.sliceOcc, bounds: bounds.texture,
+          tileMask: raster.tileMask, sliceMask: raster.sliceMask, tileOcc: occupancy.tileOcc, sliceOcc: occupancy.sliceOcc, bounds: bounds.texture, ...d,
         }));
       }
       timers.end();
@@ -103,6 +113,8 @@ export function createPipeline(gl, res, o) {
     runCpu(u, g, lights, capacity) {
       const L = /** @type {import('./layout.js').Layout} */ (layout);
       timers.begin();
+      // The CPU knows no depths: the slicing texture gets the uniform slicing the records use.
+      if (o.depthCulling !== 'off') step('depthBounds', () => depthPass.run(u, null, []));
       const made = cpuRecords(g, L, lights, capacity);
       step('upload', () => {
         upload(compact.texture, L.recordWidth, made.rows, gl.RGBA_INTEGER, gl.UNSIGNED_INT, made.records);
@@ -117,7 +129,7 @@ export function createPipeline(gl, res, o) {
       return made;
     },
     dispose() {
-      for (const p of [bounds, raster, occupancy, compact]) p.dispose();
+      for (const p of passes) p.dispose();
     },
   };
 }

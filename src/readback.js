@@ -41,6 +41,32 @@ export async function readBufferAsync(gl, res, source, bytes) {
 }
 
 /**
+ * Read an RGBA32UI render target, asynchronously: readPixels into a pixel-pack buffer (queued,
+ * no wait), a fence, then getBufferSubData once it has signalled.
+ * @param {WebGL2RenderingContext} gl @param {import('./gl/tracker.js').Tracker} res
+ * @param {WebGLFramebuffer} fb @param {number} w @param {number} h
+ * @returns {Promise<Uint32Array>}
+ */
+export async function readTargetAsync(gl, res, fb, w, h) {
+  const readFb = gl.getParameter(gl.READ_FRAMEBUFFER_BINDING), pack = gl.getParameter(gl.PIXEL_PACK_BUFFER_BINDING);
+  const pbo = res.buffer();
+  gl.bindBuffer(gl.PIXEL_PACK_BUFFER, pbo);
+  gl.bufferData(gl.PIXEL_PACK_BUFFER, w * h * 16, gl.STREAM_READ);
+  gl.bindFramebuffer(gl.READ_FRAMEBUFFER, fb);
+  const rowLength = gl.getParameter(gl.PACK_ROW_LENGTH); // (debug path: this query may wait)
+  gl.pixelStorei(gl.PACK_ROW_LENGTH, 0);
+  gl.readPixels(0, 0, w, h, gl.RGBA_INTEGER, gl.UNSIGNED_INT, 0);
+  gl.pixelStorei(gl.PACK_ROW_LENGTH, rowLength);
+  gl.bindFramebuffer(gl.READ_FRAMEBUFFER, readFb);
+  gl.bindBuffer(gl.PIXEL_PACK_BUFFER, pack);
+  try {
+    return await readBufferAsync(gl, res, pbo, w * h * 16);
+  } finally {
+    res.release(pbo);
+  }
+}
+
+/**
  * Decode cluster records (glsl/compact.vert layout) into counts and index lists.
  * @param {Uint32Array} words raw buffer @param {number} clusters @param {number} recordTexels @param {number} capacity
  */

@@ -4,7 +4,7 @@
 
 import { LIGHT_FLOATS } from './layout.js';
 import { lightBounds, lightMeetsCluster, sphereMeetsCone, spotSphere, tileCone } from './bounds.js';
-import { clusterIndex } from './grid.js';
+import { clusterIndex, sliceDepthRange } from './grid.js';
 
 /**
  * Lights of the packed store format (glsl/lights.glsl) in view space.
@@ -41,11 +41,27 @@ export function viewLights(view, packed, count) {
 }
 
 /**
- * Exact per-cluster light lists (ascending indices).
+ * The view-depth interval tile t's lists must serve under depth-aware culling (glsl/depth.glsl):
+ * 'behind' keeps [0, farthest] (everything if a pixel shows no geometry), 'range' keeps
+ * [nearest, farthest] and nothing without geometry.
+ * @param {{tiles: ArrayLike<number>, mode: 'behind' | 'range'}} depth readDepthBounds() tiles @param {number} t
+ * @returns {[number, number]}
+ */
+export function tileDepthRange(depth, t) {
+  const [lo, hi, geometry, empty] = [0, 1, 2, 3].map((k) => depth.tiles[4 * t + k]);
+  if (depth.mode === 'behind') return [0, empty > 0 ? Infinity : hi];
+  return geometry > 0 ? [lo, hi] : [1, 0];
+}
+
+/**
+ * Exact per-cluster light lists (ascending indices). With `depth`, the rules of depth-aware
+ * culling apply on top: a light whose depths miss a tile's range sets no bit there, and a
+ * cluster whose slice misses it gets no list.
  * @param {import('./grid.js').Grid} g @param {import('./bounds.js').ViewLight[]} lights
+ * @param {{tiles: ArrayLike<number>, mode: 'behind' | 'range'}} [depth]
  * @returns {{counts: Uint32Array, lists: number[][]}}
  */
-export function referenceCull(g, lights) {
+export function referenceCull(g, lights, depth) {
   const lists = Array.from({ length: g.clusterCount }, () => /** @type {number[]} */ ([]));
   /** @type {(ReturnType<typeof tileCone> | undefined)[]} */
   const cones = new Array(g.tilesX * g.tilesY);
@@ -57,7 +73,10 @@ export function referenceCull(g, lights) {
         const t = tx + g.tilesX * ty;
         const cone = cones[t] || (cones[t] = tileCone(g, tx, ty));
         if (!sphereMeetsCone(cone, l)) continue;
+        const tr = depth ? tileDepthRange(depth, t) : null;
+        if (tr && (-l.cz + l.r < tr[0] || -l.cz - l.r > tr[1])) continue;
         for (let s = b.s0; s <= b.s1; s++) {
+          if (tr) { const [d0, d1] = sliceDepthRange(g, s); if (d0 > tr[1] || d1 < tr[0]) continue; }
           if (lightMeetsCluster(g, tx, ty, s, l)) lists[clusterIndex(g, tx, ty, s)].push(i);
         }
       }

@@ -71,7 +71,12 @@ export function maskSelfTest(gl, res, sources, format) {
     gl.bindVertexArray(null);
     gl.disable(gl.BLEND);
     const px = info.float ? new Float32Array(W * H * 4) : new Uint8Array(W * H * 4);
+    const packAlignment = gl.getParameter(gl.PACK_ALIGNMENT), packRowLength = gl.getParameter(gl.PACK_ROW_LENGTH);
+    gl.pixelStorei(gl.PACK_ALIGNMENT, 4);
+    gl.pixelStorei(gl.PACK_ROW_LENGTH, 0);
     gl.readPixels(0, 0, W, H, gl.RGBA, info.type, px);
+    gl.pixelStorei(gl.PACK_ALIGNMENT, packAlignment);
+    gl.pixelStorei(gl.PACK_ROW_LENGTH, packRowLength);
     gl.bindFramebuffer(gl.FRAMEBUFFER, null);
     const err = gl.getError();
     if (err !== gl.NO_ERROR) return { ok: false, reason: `GL error 0x${err.toString(16)} during the ${format} self-test` };

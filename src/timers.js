@@ -18,11 +18,12 @@ export function createPassTimers(gl, res, enabled) {
 
   function poll() {
     if (!ext) return;
-    const disjoint = gl.getParameter(ext.GPU_DISJOINT_EXT);
+    // Availability is tracked in-process; GPU_DISJOINT is read only once a result is there.
     while (pending.length) {
       const p = pending[0];
       const all = [...p.queries.values()];
-      if (!disjoint && !all.every((q) => gl.getQueryParameter(q, gl.QUERY_RESULT_AVAILABLE))) break;
+      if (!all.every((q) => gl.getQueryParameter(q, gl.QUERY_RESULT_AVAILABLE))) break;
+      const disjoint = gl.getParameter(ext.GPU_DISJOINT_EXT);
       pending.shift();
       if (!disjoint) {
         /** @type {Record<string, number>} */ const ms = { frame: p.frame };

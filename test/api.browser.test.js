@@ -33,8 +33,13 @@ describe('update()', () => {
     cl.update(CAM);
     const used = [...w.calls.keys()];
     expect(used.filter((n) => SYNC_CALLS.includes(n))).toEqual([]);
-    // the one program query made is WebGL's own deletion flag (answered without the GPU)
+    // the one program query made is WebGL's own deletion flag (answered without the GPU), and
+    // no getParameter asks for state that Chromium has to fetch from the GPU process
     for (const a of w.args.get('getProgramParameter') || []) expect(a[1]).toBe(raw.DELETE_STATUS);
+    const costly = ['BLEND_SRC_RGB', 'BLEND_DST_RGB', 'BLEND_SRC_ALPHA', 'BLEND_DST_ALPHA', 'BLEND_EQUATION_RGB', 'BLEND_EQUATION_ALPHA',
+      'COLOR_WRITEMASK', 'UNPACK_ROW_LENGTH', 'UNPACK_IMAGE_HEIGHT', 'PACK_ALIGNMENT', 'PACK_ROW_LENGTH', 'DEPTH_FUNC'].map((n) => raw[n]);
+    for (const a of w.args.get('getParameter') || []) expect(costly).not.toContain(a[0]);
+    expect(w.calls.get('isProgram') || 0).toBe(0);
     expect(used).toContain('drawArraysInstanced'); // it did run the passes
     expect(raw.getError()).toBe(raw.NO_ERROR);
     cl.dispose();
@@ -95,9 +100,9 @@ describe('update()', () => {
     cl.dispose();
   });
 
-  test('leaves the application GL state as it found it', () => {
+  test.each(['bindings', 'all'])('preserveState %s: gives the application GL state back', (preserveState) => {
     const { gl } = makeContext(W, H);
-    const cl = createClusteredLighting(gl, { maxLights: 64, checkErrors: true });
+    const cl = createClusteredLighting(gl, { maxLights: 64, checkErrors: true, preserveState });
     cl.setLights(plazaLights(64));
     const fb = gl.createFramebuffer(), tex = gl.createTexture(), vao = gl.createVertexArray(), buf = gl.createBuffer();
     const prog = twgl.createProgram(gl, ['#version 300 es\nvoid main(){gl_Position=vec4(0);}', '#version 300 es\nprecision highp float;out vec4 o;void main(){o=vec4(1);}']);
@@ -131,11 +136,30 @@ describe('update()', () => {
     cl.resize(W, H);
     cl.update(CAM);
     const after = read();
-    expect(after).toEqual(before);
+    if (preserveState === 'bindings') {
+      // the three values that cost a GPU round trip to read come back as the GL defaults
+      expect({ ...after, src: before.src, eq: before.eq, mask: before.mask }).toEqual(before);
+      expect([after.src, after.eq, after.mask]).toEqual([gl.ONE, gl.FUNC_ADD, [true, true, true, true]]);
+    } else expect(after).toEqual(before);
     expect(after.textures.every((t) => t === tex)).toBe(true);
     expect(gl.getError()).toBe(gl.NO_ERROR);
     cl.dispose();
   });
+});
+
+test('resize() after a frame that left our textures bound does not rebind deleted ones', () => {
+  const { gl } = makeContext(W, H);
+  const cl = createClusteredLighting(gl, { maxLights: 256, checkErrors: true });
+  cl.setLights(plazaLights(256));
+  cl.resize(W, H);
+  cl.update(CAM);
+  const r = createSceneRenderer(gl, cl, plazaMesh());
+  renderPixels(gl, r, { viewProj: cam.viewProj, eye: cam.eye }); // twgl leaves the chunk's textures on units 0..5
+  cl.resize(W + 8, H + 4); // reallocates (deletes) them
+  expect(gl.getError()).toBe(gl.NO_ERROR);
+  cl.update(CAM2);
+  expect(gl.getError()).toBe(gl.NO_ERROR);
+  r.dispose(); cl.dispose();
 });
 
 test('an application program deleted while current does not trip update()', () => {

@@ -57,7 +57,8 @@ describe('gpuTimers', () => {
     expect(cl.info.gpuTimers).toBe(hasExt);
     const px = new Uint8Array(4);
     for (let f = 0; f < 40 && !cl.gpuTimes; f++) {
-      cl.update({ view: cam.view, projection: cam.projection });
+      const c = camera({ eye: [f * 0.01, 12, 40], target: [0, 0, 0], aspect: W / H }); // a moving camera: every frame runs
+      cl.update({ view: c.view, projection: c.projection });
       gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
       await new Promise((r) => setTimeout(r, 20));
     }

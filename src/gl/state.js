@@ -1,35 +1,43 @@
-// No hidden GL state: update() snapshots every piece of state its passes touch and puts it back,
-// so the module drops into an app's frame without changing what the app set. The passes
-// themselves start from baseState(), never from whatever the app left bound.
-// (getParameter/isEnabled read the context's own state; none of them waits for the GPU.)
+// No hidden GL state. update() snapshots the state its passes touch and puts it back, so the
+// module drops into an application's frame; the passes themselves start from baseState().
+//
+// Only state the browser answers without asking the GPU process is read (measured in Chromium:
+// bindings, enables, active texture, UNPACK_ALIGNMENT / SKIP / FLIP_Y / PREMULTIPLY, program
+// DELETE_STATUS: 0.00 ms). Blend functions and equations, colour mask and UNPACK_ROW_LENGTH are
+// synchronous round trips there (0.3-1.8 ms each, more while the GPU process is busy), so by
+// default they are not read: update() leaves them at their GL defaults (blendFunc ONE/ZERO,
+// blendEquation FUNC_ADD, colorMask all true, UNPACK_ROW_LENGTH 0). `full` reads and restores
+// them too, for applications that rely on them across frames and accept the cost.
 
 const CAPS = ['BLEND', 'DEPTH_TEST', 'CULL_FACE', 'SCISSOR_TEST', 'STENCIL_TEST', 'RASTERIZER_DISCARD',
   'DITHER', 'POLYGON_OFFSET_FILL', 'SAMPLE_ALPHA_TO_COVERAGE', 'SAMPLE_COVERAGE'];
-const PARAMS = ['FRAMEBUFFER_BINDING', 'READ_FRAMEBUFFER_BINDING', 'VIEWPORT', 'CURRENT_PROGRAM',
+/** Read without a GPU round trip. */
+const CHEAP = ['FRAMEBUFFER_BINDING', 'READ_FRAMEBUFFER_BINDING', 'VIEWPORT', 'CURRENT_PROGRAM',
   'VERTEX_ARRAY_BINDING', 'TRANSFORM_FEEDBACK_BINDING', 'ARRAY_BUFFER_BINDING', 'PIXEL_UNPACK_BUFFER_BINDING',
-  'PIXEL_PACK_BUFFER_BINDING', 'COPY_READ_BUFFER_BINDING', 'COPY_WRITE_BUFFER_BINDING',
-  'TRANSFORM_FEEDBACK_BUFFER_BINDING', 'BLEND_SRC_RGB', 'BLEND_DST_RGB', 'BLEND_SRC_ALPHA', 'BLEND_DST_ALPHA',
-  'BLEND_EQUATION_RGB', 'BLEND_EQUATION_ALPHA', 'COLOR_WRITEMASK', 'ACTIVE_TEXTURE', 'UNPACK_ALIGNMENT',
-  'UNPACK_ROW_LENGTH', 'UNPACK_SKIP_ROWS', 'UNPACK_SKIP_PIXELS', 'UNPACK_IMAGE_HEIGHT', 'UNPACK_SKIP_IMAGES',
-  'UNPACK_FLIP_Y_WEBGL', 'UNPACK_PREMULTIPLY_ALPHA_WEBGL', 'PACK_ALIGNMENT', 'PACK_ROW_LENGTH',
-  'PACK_SKIP_ROWS', 'PACK_SKIP_PIXELS'];
+  'PIXEL_PACK_BUFFER_BINDING', 'COPY_READ_BUFFER_BINDING', 'COPY_WRITE_BUFFER_BINDING', 'TRANSFORM_FEEDBACK_BUFFER_BINDING',
+  'ACTIVE_TEXTURE', 'UNPACK_ALIGNMENT', 'UNPACK_SKIP_ROWS', 'UNPACK_SKIP_PIXELS', 'UNPACK_FLIP_Y_WEBGL', 'UNPACK_PREMULTIPLY_ALPHA_WEBGL'];
+/** Synchronous in Chromium: read only with `full`. */
+const COSTLY = ['BLEND_SRC_RGB', 'BLEND_DST_RGB', 'BLEND_SRC_ALPHA', 'BLEND_DST_ALPHA', 'BLEND_EQUATION_RGB',
+  'BLEND_EQUATION_ALPHA', 'COLOR_WRITEMASK', 'UNPACK_ROW_LENGTH'];
+const PIXEL_STORE = ['UNPACK_ALIGNMENT', 'UNPACK_SKIP_ROWS', 'UNPACK_SKIP_PIXELS', 'UNPACK_FLIP_Y_WEBGL', 'UNPACK_PREMULTIPLY_ALPHA_WEBGL'];
 
 /** Number of texture units the passes use (0 .. UNITS-1). */
-export const UNITS = 6;
+export const UNITS = 8;
 
 /**
  * @typedef {object} Snapshot
  * @property {Record<string, boolean>} caps
  * @property {Record<string, any>} p
  * @property {{tex: WebGLTexture | null, sampler: WebGLSampler | null}[]} units
+ * @property {boolean} full
  */
 
-/** @param {WebGL2RenderingContext} gl @returns {Snapshot} */
-export function saveState(gl) {
+/** @param {WebGL2RenderingContext} gl @param {boolean} [full] also read the costly state @returns {Snapshot} */
+export function saveState(gl, full = false) {
   const g = /** @type {any} */ (gl);
-  /** @type {Snapshot} */ const s = { caps: {}, p: {}, units: [] };
+  /** @type {Snapshot} */ const s = { caps: {}, p: {}, units: [], full };
   for (const c of CAPS) s.caps[c] = gl.isEnabled(g[c]);
-  for (const n of PARAMS) s.p[n] = gl.getParameter(g[n]);
+  for (const n of full ? [...CHEAP, ...COSTLY] : CHEAP) s.p[n] = gl.getParameter(g[n]);
   // A program deleted while current stays current only until another is used (ours will be),
   // then it is gone: remember it as null. (DELETE_STATUS is WebGL's own flag, no GPU wait.)
   if (s.p.CURRENT_PROGRAM && gl.getProgramParameter(s.p.CURRENT_PROGRAM, gl.DELETE_STATUS)) s.p.CURRENT_PROGRAM = null;
@@ -41,45 +49,53 @@ export function saveState(gl) {
   return s;
 }
 
-/** @param {WebGL2RenderingContext} gl @param {Snapshot} s */
-export function restoreState(gl, s) {
+/**
+ * @param {WebGL2RenderingContext} gl @param {Snapshot} s
+ * @param {(o: unknown) => boolean} [released] objects deleted since the snapshot (only ours can
+ *   be: resize() reallocates textures the application's last draw may have left bound); their
+ *   bindings are restored as null, since binding a deleted object is an error.
+ */
+export function restoreState(gl, s, released = () => false) {
   const g = /** @type {any} */ (gl);
-  // An object the application deleted while it was bound (a current program, say) stays alive
-  // only until something else is bound: ours did that, so it is gone now and binding it again
-  // would be an error. Restore such a binding as null.
-  /** @template T @param {T} o @param {(o: any) => boolean} exists @returns {T | null} */
-  const still = (o, exists) => (o && exists.call(gl, o) ? o : null);
+  /** @template T @param {T} o @returns {T | null} */
+  const live = (o) => (released(o) ? null : o);
   for (const c of CAPS) (s.caps[c] ? gl.enable(g[c]) : gl.disable(g[c]));
   const p = s.p;
   for (let u = 0; u < UNITS; u++) {
     gl.activeTexture(gl.TEXTURE0 + u);
-    gl.bindTexture(gl.TEXTURE_2D, still(s.units[u].tex, gl.isTexture));
-    gl.bindSampler(u, still(s.units[u].sampler, gl.isSampler));
+    gl.bindTexture(gl.TEXTURE_2D, live(s.units[u].tex));
+    gl.bindSampler(u, s.units[u].sampler);
   }
   gl.activeTexture(p.ACTIVE_TEXTURE);
-  gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, still(p.FRAMEBUFFER_BINDING, gl.isFramebuffer));
-  gl.bindFramebuffer(gl.READ_FRAMEBUFFER, still(p.READ_FRAMEBUFFER_BINDING, gl.isFramebuffer));
+  gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, live(p.FRAMEBUFFER_BINDING));
+  gl.bindFramebuffer(gl.READ_FRAMEBUFFER, live(p.READ_FRAMEBUFFER_BINDING));
   gl.viewport(p.VIEWPORT[0], p.VIEWPORT[1], p.VIEWPORT[2], p.VIEWPORT[3]);
-  gl.useProgram(still(p.CURRENT_PROGRAM, gl.isProgram));
-  gl.bindTransformFeedback(gl.TRANSFORM_FEEDBACK, still(p.TRANSFORM_FEEDBACK_BINDING, gl.isTransformFeedback));
-  gl.bindVertexArray(still(p.VERTEX_ARRAY_BINDING, gl.isVertexArray));
+  gl.useProgram(live(p.CURRENT_PROGRAM));
+  gl.bindTransformFeedback(gl.TRANSFORM_FEEDBACK, live(p.TRANSFORM_FEEDBACK_BINDING));
+  gl.bindVertexArray(live(p.VERTEX_ARRAY_BINDING));
   for (const [target, name] of [[gl.ARRAY_BUFFER, 'ARRAY_BUFFER_BINDING'], [gl.PIXEL_UNPACK_BUFFER, 'PIXEL_UNPACK_BUFFER_BINDING'],
     [gl.PIXEL_PACK_BUFFER, 'PIXEL_PACK_BUFFER_BINDING'], [gl.COPY_READ_BUFFER, 'COPY_READ_BUFFER_BINDING'],
     [gl.COPY_WRITE_BUFFER, 'COPY_WRITE_BUFFER_BINDING'], [gl.TRANSFORM_FEEDBACK_BUFFER, 'TRANSFORM_FEEDBACK_BUFFER_BINDING']]) {
-    gl.bindBuffer(/** @type {number} */ (target), still(p[name], gl.isBuffer));
+    gl.bindBuffer(/** @type {number} */ (target), live(p[name]));
   }
-  gl.blendFuncSeparate(p.BLEND_SRC_RGB, p.BLEND_DST_RGB, p.BLEND_SRC_ALPHA, p.BLEND_DST_ALPHA);
-  gl.blendEquationSeparate(p.BLEND_EQUATION_RGB, p.BLEND_EQUATION_ALPHA);
-  const m = p.COLOR_WRITEMASK;
-  gl.colorMask(m[0], m[1], m[2], m[3]);
-  for (const n of ['UNPACK_ALIGNMENT', 'UNPACK_ROW_LENGTH', 'UNPACK_SKIP_ROWS', 'UNPACK_SKIP_PIXELS',
-    'UNPACK_IMAGE_HEIGHT', 'UNPACK_SKIP_IMAGES', 'UNPACK_FLIP_Y_WEBGL', 'UNPACK_PREMULTIPLY_ALPHA_WEBGL',
-    'PACK_ALIGNMENT', 'PACK_ROW_LENGTH', 'PACK_SKIP_ROWS', 'PACK_SKIP_PIXELS']) gl.pixelStorei(g[n], p[n]);
+  for (const n of PIXEL_STORE) gl.pixelStorei(g[n], p[n]);
+  if (s.full) {
+    gl.blendFuncSeparate(p.BLEND_SRC_RGB, p.BLEND_DST_RGB, p.BLEND_SRC_ALPHA, p.BLEND_DST_ALPHA);
+    gl.blendEquationSeparate(p.BLEND_EQUATION_RGB, p.BLEND_EQUATION_ALPHA);
+    const m = p.COLOR_WRITEMASK;
+    gl.colorMask(m[0], m[1], m[2], m[3]);
+    gl.pixelStorei(gl.UNPACK_ROW_LENGTH, p.UNPACK_ROW_LENGTH);
+  } else {
+    gl.blendFunc(gl.ONE, gl.ZERO); // the GL defaults (see the top of this file)
+    gl.blendEquation(gl.FUNC_ADD);
+    gl.colorMask(true, true, true, true);
+    gl.pixelStorei(gl.UNPACK_ROW_LENGTH, 0);
+  }
 }
 
 /**
  * The state every pass starts from: nothing enabled that could change a written value, plain
- * pixel-store settings, our texture units free of sampler objects.
+ * unpack settings, our texture units free of sampler objects, no framebuffer or TF bound.
  * @param {WebGL2RenderingContext} gl
  */
 export function baseState(gl) {
@@ -91,14 +107,8 @@ export function baseState(gl) {
   gl.pixelStorei(gl.UNPACK_ROW_LENGTH, 0);
   gl.pixelStorei(gl.UNPACK_SKIP_ROWS, 0);
   gl.pixelStorei(gl.UNPACK_SKIP_PIXELS, 0);
-  gl.pixelStorei(gl.UNPACK_IMAGE_HEIGHT, 0);
-  gl.pixelStorei(gl.UNPACK_SKIP_IMAGES, 0);
   gl.pixelStorei(gl.UNPACK_FLIP_Y_WEBGL, false);
   gl.pixelStorei(gl.UNPACK_PREMULTIPLY_ALPHA_WEBGL, false);
-  gl.pixelStorei(gl.PACK_ALIGNMENT, 4);
-  gl.pixelStorei(gl.PACK_ROW_LENGTH, 0);
-  gl.pixelStorei(gl.PACK_SKIP_ROWS, 0);
-  gl.pixelStorei(gl.PACK_SKIP_PIXELS, 0);
   for (let u = 0; u < UNITS; u++) gl.bindSampler(u, null);
   // An application framebuffer left bound (even incomplete) must not see our draws.
   gl.bindFramebuffer(gl.FRAMEBUFFER, null);

@@ -17,6 +17,7 @@
  * @property {() => number} live number of live objects
  * @property {() => void} disposeAll delete everything still live (idempotent)
  * @property {() => void} forget drop every handle without deleting (the context was lost)
+ * @property {(o: unknown) => boolean} released was this object deleted by us? (restoreState must not rebind it)
  */
 
 /**
@@ -25,6 +26,7 @@
  */
 export function createTracker(gl) {
   /** @type {Map<object, string>} */ const live = new Map();
+  const dead = new WeakSet();
   /** @type {Record<string, (o: any) => void>} */
   const del = {
     texture: (o) => gl.deleteTexture(o), buffer: (o) => gl.deleteBuffer(o),
@@ -43,6 +45,7 @@ export function createTracker(gl) {
     if (!o || !live.has(o)) return;
     del[/** @type {string} */ (live.get(o))](o);
     live.delete(o);
+    dead.add(o);
   };
   return {
     texture: () => add('texture', gl.createTexture()),
@@ -59,5 +62,6 @@ export function createTracker(gl) {
     live: () => live.size,
     disposeAll: () => { for (const o of [...live.keys()]) release(o); },
     forget: () => live.clear(),
+    released: (o) => !!o && typeof o === 'object' && dead.has(/** @type {object} */ (o)),
   };
 }

@@ -1,0 +1,117 @@
+// Depth-aware culling: the scene's depth (a pre-pass run by the module) culls lights per tile,
+// skips clusters without geometry and adapts the slicing, on the GPU. The image stays equal to
+// brute force (opaque, and transparent surfaces in front in "behind" mode), the lists have no
+// false negative against the reference with the same depth rules, and they get shorter.
+import { describe, expect, test } from 'vitest';
+import * as twgl from 'twgl.js';
+import { compareLists, createClusteredLighting, makeGrid, referenceCull, viewLights } from '../src/index.js';
+import { plazaLights, plazaMesh } from '../scenes/plaza.js';
+import { addWall, emptyMesh } from '../scenes/geometry.js';
+import { createSceneRenderer } from '../scenes/renderer.js';
+import { camera, compareImages, makeContext, renderPixels } from './helpers/gpu.js';
+import { createHarness } from './helpers/harness.js';
+
+/** Mean lights the forward pass walks per fragment: each fragment's cluster count (overflow-free scenes). */
+async function evaluatedPerFragment(gl, cl, mesh, cam) {
+  const ids = createHarness(gl, cl, mesh, W, H).ids({ viewProj: cam.viewProj, eye: cam.eye, viewport: [W, H] });
+  const { counts } = await cl.readClusters();
+  let sum = 0, n = 0;
+  for (let p = 0; p < W * H; p++) if (ids[4 * p + 3]) { sum += counts[ids[4 * p + 3] - 1]; n++; }
+  return sum / n;
+}
+
+const W = 96, H = 64;
+
+function depthOnly(gl, mesh) {
+  const info = twgl.createProgramInfo(gl, ['#version 300 es\nin vec3 position;\nuniform mat4 uViewProj;\nvoid main() { gl_Position = uViewProj * vec4(position, 1.0); }',
+    '#version 300 es\nprecision highp float;\nout vec4 o;\nvoid main() { o = vec4(0.0); }']);
+  const buf = twgl.createBufferInfoFromArrays(gl, { position: mesh.position });
+  return (viewProj) => (g) => { g.useProgram(info.program); twgl.setBuffersAndAttributes(g, info, buf); twgl.setUniforms(info, { uViewProj: viewProj }); twgl.drawBufferInfo(g, buf); };
+}
+
+describe.each(['behind', 'range'])('depthCulling "%s"', (mode) => {
+  test.each([
+    ['plaza, 2,048 lights', [0, 12, 40], [0, 0, 0]],
+    ['deep street view, 2,048 lights', [0.3, 1.6, 48], [0.3, 1.2, 0]],
+  ])('%s: same image as brute force, no false negative, shorter lists', async (_, eye, target) => {
+    const { gl } = makeContext(W, H);
+    const cam = camera({ eye, target, aspect: W / H });
+    const lights = plazaLights(2048);
+    const mesh = plazaMesh();
+    const make = (depthCulling) => {
+      const cl = createClusteredLighting(gl, { maxLights: 2048, tileSize: 16, slices: 16, depthCulling, checkErrors: true });
+      cl.setLights(lights);
+      cl.resize(W, H);
+      return cl;
+    };
+    const plain = make('off'), cl = make(mode);
+    plain.update({ view: cam.view, projection: cam.projection });
+    const depth = cl.depthPrepass(depthOnly(gl, mesh)(cam.viewProj));
+    cl.update({ view: cam.view, projection: cam.projection, depth });
+    const r = createSceneRenderer(gl, cl, mesh), rp = createSceneRenderer(gl, plain, mesh);
+    const a = renderPixels(gl, r, { viewProj: cam.viewProj, eye: cam.eye, mode: 0 });
+    const b = renderPixels(gl, r, { viewProj: cam.viewProj, eye: cam.eye, mode: 1 });
+    const c = renderPixels(gl, rp, { viewProj: cam.viewProj, eye: cam.eye, mode: 0 });
+    expect(compareImages(a, b).diffPixels).toBe(0);
+    expect(compareImages(a, c).diffPixels).toBe(0);
+    expect(compareImages(a, b).litFraction).toBeGreaterThan(0.2);
+    // lists against the reference with the same depth rules, on the grid the GPU chose
+    const got = await cl.readClusters(), db = await cl.readDepthBounds();
+    const base = got.grid;
+    const g = makeGrid({ width: W, height: H, tileSize: 16, slices: 16, near: base.near, far: db.slicing.far, sliceNear: db.slicing.sliceNear, projection: cam.projection });
+    const vl = viewLights(cam.view, cl.packedLights, lights.length);
+    const ref = referenceCull(g, vl, { tiles: db.tiles, mode });
+    const cmp = compareLists(ref, { ...got, capacity: cl.capacity });
+    expect(cmp.examples).toEqual([]);
+    expect(cmp.falseNegatives).toBe(0);
+    const before = await evaluatedPerFragment(gl, plain, mesh, cam), after = await evaluatedPerFragment(gl, cl, mesh, cam);
+    console.log(`depth ${mode}, ${_}: lights evaluated per fragment ${before.toFixed(2)} -> ${after.toFixed(2)} (${(after / before).toFixed(3)}x), ` +
+      `light-cluster pairs ${(await plain.readClusters()).stats.lightClusterPairs} -> ${got.stats.lightClusterPairs}, slicing ${db.slicing.sliceNear.toFixed(3)}..${db.slicing.far.toFixed(2)} ` +
+      `(was ${base.sliceNear.toFixed(3)}..${base.far.toFixed(1)}), false-positive ratio vs depth reference ${cmp.falsePositiveRatio.toFixed(4)}`);
+    expect(after).toBeLessThan(before);
+    expect(db.slicing.sliceNear).toBeGreaterThanOrEqual(base.near);
+    expect(db.slicing.far).toBeLessThan(base.far);
+    expect(gl.getError()).toBe(gl.NO_ERROR);
+    r.dispose(); rp.dispose(); cl.dispose(); plain.dispose();
+  });
+});
+
+test('"behind" keeps transparent surfaces in front of the opaque depth right', () => {
+  const { gl } = makeContext(W, H);
+  const cam = camera({ eye: [0, 4, 30], target: [0, 1, 0], aspect: W / H });
+  const cl = createClusteredLighting(gl, { maxLights: 1024, tileSize: 16, slices: 16, depthCulling: 'behind', checkErrors: true });
+  cl.setLights(plazaLights(1024, { range: 5 }));
+  cl.resize(W, H);
+  const opaque = plazaMesh();
+  cl.update({ view: cam.view, projection: cam.projection, depth: cl.depthPrepass(depthOnly(gl, opaque)(cam.viewProj)) });
+  const glass = addWall(addWall(emptyMesh(), [0, 2, 24], 10, 4, [0, 0, 1]), [3, 1.5, 18], 6, 3, [0, 0, 1]);
+  const ro = createSceneRenderer(gl, cl, opaque), rg = createSceneRenderer(gl, cl, glass);
+  const draw = (mode) => ({ draw: () => {
+    ro.draw({ viewProj: cam.viewProj, eye: cam.eye, mode });
+    gl.enable(gl.BLEND); gl.blendFunc(gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA); gl.depthMask(false);
+    rg.draw({ viewProj: cam.viewProj, eye: cam.eye, mode, alpha: 0.4, roughness: 0.1 });
+    gl.disable(gl.BLEND); gl.depthMask(true);
+  } });
+  const a = renderPixels(gl, draw(0), {}), b = renderPixels(gl, draw(1), {});
+  expect(compareImages(a, b).diffPixels).toBe(0);
+  expect(compareImages(a, b).litFraction).toBeGreaterThan(0.2);
+  expect(gl.getError()).toBe(gl.NO_ERROR);
+  ro.dispose(); rg.dispose(); cl.dispose();
+});
+
+test('without a depth this frame, depth culling changes nothing', async () => {
+  const { gl } = makeContext(W, H);
+  const cam = camera({ eye: [0, 12, 40], target: [0, 0, 0], aspect: W / H });
+  const lists = [];
+  for (const depthCulling of ['off', 'range']) {
+    const cl = createClusteredLighting(gl, { maxLights: 512, tileSize: 16, slices: 16, depthCulling, checkErrors: true });
+    cl.setLights(plazaLights(512));
+    cl.resize(W, H);
+    cl.update({ view: cam.view, projection: cam.projection });
+    lists.push((await cl.readClusters()).lists);
+    if (depthCulling === 'off') expect(() => cl.update({ view: cam.view, projection: cam.projection, depth: { texture: gl.createTexture() } })).toThrow(/create with depthCulling "behind" or "range"/);
+    cl.dispose();
+  }
+  expect(lists[1]).toEqual(lists[0]);
+  expect(gl.getError()).toBe(gl.NO_ERROR);
+});
