@@ -15,6 +15,17 @@ const cam = camera({ eye: [0, 12, 40], target: [0, 0, 0], aspect: W / H });
 const CAM = { view: cam.view, projection: cam.projection };
 const cam2 = camera({ eye: [1, 12, 40], target: [0, 0, 0], aspect: W / H });
 const CAM2 = { view: cam2.view, projection: cam2.projection };
+/** A counted context and a clustered lighting with n plaza lights, resized and updated once. */
+function countedSetup(n, options = {}) {
+  const { gl: raw } = makeContext(W, H);
+  const w = countingContext(raw);
+  const cl = createClusteredLighting(w.gl, { maxLights: n, ...options });
+  cl.setLights(plazaLights(n));
+  cl.resize(W, H);
+  cl.update(CAM);
+  return { raw, w, cl };
+}
+
 const SYNC_CALLS = ['readPixels', 'getBufferSubData', 'finish', 'clientWaitSync', 'getSyncParameter', 'getQueryParameter',
   'getError', 'getShaderParameter', 'checkFramebufferStatus', 'fenceSync', 'getShaderInfoLog', 'getProgramInfoLog'];
 
@@ -74,12 +85,7 @@ describe('update()', () => {
   });
 
   test('nothing changed, nothing done: an unchanged frame makes no GL call at all', async () => {
-    const { gl: raw } = makeContext(W, H);
-    const w = countingContext(raw);
-    const cl = createClusteredLighting(w.gl, { maxLights: 1024 });
-    cl.setLights(plazaLights(1024));
-    cl.resize(W, H);
-    cl.update(CAM);
+    const { raw, w, cl } = countedSetup(1024);
     const first = await cl.readClusters();
     w.reset();
     for (let k = 0; k < 5; k++) { cl.resize(W, H); cl.update(CAM); }
@@ -179,12 +185,7 @@ test('an application program deleted while current does not trip update()', () =
 
 describe('dispose()', () => {
   test('deletes every GL object the module created, once', async () => {
-    const { gl: raw } = makeContext(W, H);
-    const w = countingContext(raw);
-    const cl = createClusteredLighting(w.gl, { maxLights: 300 });
-    cl.setLights(plazaLights(300));
-    cl.resize(W, H);
-    cl.update(CAM);
+    const { raw, w, cl } = countedSetup(300);
     cl.resize(W + 17, H + 5); // reallocates the grid-sized targets
     cl.update(CAM);
     await cl.readClusters();
