@@ -1,5 +1,8 @@
 #version 300 es
-// Pass lightRaster: one instanced quad per light into a mask atlas. CL_SLICE_MASK selects the
+// Pass lightRaster: one quad (two triangles, six vertices) per light into a mask atlas, all
+// lights in one non-instanced draw: SwiftShader runs each instance of an instanced draw
+// separately (measured ~26 us per instance, 220 ms for 4,096 lights), a plain draw in one go.
+// CL_SLICE_MASK selects the
 // slice-mask variant (quad over the light's slice range) over the tile-mask one (its tile rect).
 // One convex quad per light and mask word: every (light, texel) pair is written at most once,
 // which is what makes ONE/ONE blending an exact bitwise OR.
@@ -15,7 +18,7 @@ flat out vec4 vValue;
 flat out ivec2 vBlock;
 
 void main() {
-  int i = gl_InstanceID;
+  int i = gl_VertexID / 6;
   vec4 sph = clBoundsTexel(i, 0);
   vSphere = sph;
   vValue = vec4(0.0);
@@ -35,7 +38,9 @@ void main() {
   vec2 lo = vec2(block) + rc.xy;
   vec2 hi = vec2(block) + rc.zw + 1.0;
 #endif
-  vec2 corner = vec2(float(gl_VertexID & 1), float(gl_VertexID >> 1));
+  int q = gl_VertexID - 6 * i; // corners of triangles (0,1,2) and (2,1,3) of the quad
+  int k = q < 3 ? q : (q == 3 ? 2 : (q == 4 ? 1 : 3));
+  vec2 corner = vec2(float(k & 1), float(k >> 1));
   gl_Position = vec4(mix(lo, hi, corner) / clTarget * 2.0 - 1.0, 0.0, 1.0);
   float v = float(1u << uint(bit)); // exact: bit < 24
 #if !CL_MASK_FLOAT

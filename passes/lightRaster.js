@@ -53,7 +53,7 @@ export function createLightRasterPass(gl, ctx) {
         bindTextures(gl, [[locs[k].clBounds, bounds], [locs[k].clTileDepth, depth.tileDepth], [locs[k].clSlicingTex, depth.slicing]]);
         gl.uniform4iv(locs[k].clRasterLayout, t.layout);
         gl.uniform2f(locs[k].clTarget, t.w, t.h);
-        gl.drawArraysInstanced(gl.TRIANGLE_STRIP, 0, 4, count);
+        gl.drawArrays(gl.TRIANGLES, 0, 6 * count);
       });
       gl.disable(gl.BLEND);
       gl.bindFramebuffer(gl.FRAMEBUFFER, null);
