@@ -67,7 +67,7 @@ export function maskSelfTest(gl, res, sources, format) {
     gl.uniform1i(gl.getUniformLocation(program, 'clRects'), 0);
     gl.uniform2f(gl.getUniformLocation(program, 'clTarget'), W, H);
     gl.bindVertexArray(vao);
-    gl.drawArraysInstanced(gl.TRIANGLE_STRIP, 0, 4, n);
+    gl.drawArrays(gl.TRIANGLES, 0, 6 * n);
     gl.bindVertexArray(null);
     gl.disable(gl.BLEND);
     const px = info.float ? new Float32Array(W * H * 4) : new Uint8Array(W * H * 4);

@@ -51,7 +51,7 @@ describe('update()', () => {
       'COLOR_WRITEMASK', 'UNPACK_ROW_LENGTH', 'UNPACK_IMAGE_HEIGHT', 'PACK_ALIGNMENT', 'PACK_ROW_LENGTH', 'DEPTH_FUNC'].map((n) => raw[n]);
     for (const a of w.args.get('getParameter') || []) expect(costly).not.toContain(a[0]);
     expect(w.calls.get('isProgram') || 0).toBe(0);
-    expect(used).toContain('drawArraysInstanced'); // it did run the passes
+    expect(used).toContain('drawArrays'); // it did run the passes
     expect(raw.getError()).toBe(raw.NO_ERROR);
     cl.dispose();
   });
@@ -69,7 +69,7 @@ describe('update()', () => {
       cl.update(CAM2); // the camera moved: every pass runs, no light is uploaded
       counts[n] = w.total();
       expect(w.calls.get('texSubImage2D') || 0).toBe(2); // the two GPU-side copies, no light upload
-      expect(w.calls.get('drawArraysInstanced')).toBe(2);
+      expect(w.calls.get('drawArrays')).toBe(6); // bounds, 2 rasters, 2 occupancy, compaction
       // Changing 3 lights in one row uploads one span; in two rows, two.
       cl.setLight(5, { position: [1, 1, 1], range: 2 });
       cl.setLight(9, { position: [1, 1, 1], range: 2 });
