@@ -32,18 +32,30 @@ struct ClCursor {
   uvec4 bits;
 };
 
-ClCursor clBegin(vec2 fragCoord, vec3 position) {
-  ClCursor c;
+// The cluster (tile x, tile y, slice) of a shaded point. The tile is that of the point's own
+// projection, not of the pixel: one point then decides tile and slice, even where interpolation
+// drifts from the pixel centre (huge clipped triangles on very large viewports). Normally the
+// two agree to a fraction of a pixel.
+ivec3 clClusterOf(vec2 fragCoord, vec3 position) {
   vec3 v = (clView * vec4(position, 1.0)).xyz;
   float d = -v.z;
-  // The tile of the shaded point's own projection, not of the pixel: one point then decides
-  // tile and slice, even where interpolation drifts from the pixel centre (huge clipped
-  // triangles on very large viewports). Normally the two agree to a fraction of a pixel.
   vec2 p = d > 0.0 ? vec2(clPixelX(v.x / d), clPixelY(v.y / d)) : fragCoord;
-  c.tile = clTileOfPixel(clamp(p, vec2(0.0), clScreen.xy - 0.5)); // clamp first: int() of a huge float is undefined
-  c.slice = clSliceOfDepth(d);
-  int cl = c.tile.x + clGrid.x * (c.tile.y + clGrid.y * c.slice);
-  c.record = ivec2((cl % clRecordLayout.x) * CL_RECORD_TEXELS, cl / clRecordLayout.x);
+  ivec2 t = clTileOfPixel(clamp(p, vec2(0.0), clScreen.xy - 0.5)); // clamp first: int() of a huge float is undefined
+  return ivec3(t, clSliceOfDepth(d));
+}
+
+// First texel of cluster c's record.
+ivec2 clRecordTexel(ivec3 c) {
+  int cl = c.x + clGrid.x * (c.y + clGrid.y * c.z);
+  return ivec2((cl % clRecordLayout.x) * CL_RECORD_TEXELS, cl / clRecordLayout.x);
+}
+
+ClCursor clBegin(vec2 fragCoord, vec3 position) {
+  ClCursor c;
+  ivec3 cc = clClusterOf(fragCoord, position);
+  c.tile = cc.xy;
+  c.slice = cc.z;
+  c.record = clRecordTexel(cc);
   c.count = clCounts.x == 0 ? 0 : int(texelFetch(clRecords, c.record, 0).x);
   c.overflow = c.count > CL_CAPACITY;
   c.k = 0;
@@ -108,10 +120,45 @@ vec3 clShadeLightIndex(ClSurface s, int i) {
   return clShadeLight(s, ClLight(a.xyz, a.w, b.xyz, b.w, c.xyz, c.w));
 }
 
+// The same walk as clBegin/clNext, written out as plain loops: a cursor passed `inout` is copied
+// in and out on every call, and in SwiftShader that copying cost more than the lighting
+// (measured: the walk alone 240-345 ms of a 310-390 ms frame at 4,096 lights).
 vec3 clShade(ClSurface s) {
   if (clCounts.x == 0) return vec3(0.0); // no lights: one branch, nothing fetched
+  ivec3 cc = clClusterOf(gl_FragCoord.xy, s.position);
+  ivec2 rec = clRecordTexel(cc);
+  uvec4 t = texelFetch(clRecords, rec, 0);
+  int count = int(t.x);
   vec3 sum = vec3(0.0);
-  for (ClCursor c = clBegin(gl_FragCoord.xy, s.position); clNext(c);) sum += clShadeLightIndex(s, c.light);
+#if CL_OVERFLOW
+  if (count > CL_CAPACITY) {
+    // Overflow: walk the tile AND slice masks (a superset, ascending); never drops a light.
+    for (int g = 0; g < clCounts.z; g++) {
+      uint words = clGroupWords(cc.xy, cc.z, g);
+      while (words != 0u) {
+        uint wb = clLowestBit(words);
+        words ^= wb;
+        int w = 32 * g + clBitIndex(wb);
+        uvec4 bits = clTileWord(cc.xy, w) & clSliceWord(cc.z, w);
+        for (int ch = 0; ch < 4; ch++) {
+          uint b = bits[ch];
+          while (b != 0u) {
+            uint lb = clLowestBit(b);
+            b ^= lb;
+            sum += clShadeLightIndex(s, w * CL_BITS_PER_TEXEL + ch * CL_BITS + clBitIndex(lb));
+          }
+        }
+      }
+    }
+    return sum;
+  }
+#endif
+  for (int k = 0; k < count; k++) {
+    int u = 1 + (k >> 1); // index k: uint u of the record, half k & 1
+    if ((k & 7) == 6) t = texelFetch(clRecords, rec + ivec2(u >> 2, 0), 0); // 8 indices per texel
+    uint v = t[u & 3];
+    sum += clShadeLightIndex(s, int((k & 1) == 0 ? (v & 0xFFFFu) : (v >> 16)));
+  }
   return sum;
 }
 
