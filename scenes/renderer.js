@@ -4,13 +4,17 @@
 
 import * as twgl from 'twgl.js';
 
-/** The vertex shader of the scene renderer (position + normal, world space). */
+/**
+ * The vertex shader of the scene renderer (position + normal, world space). Invariant, so that
+ * another program with it (the benchmark's probes after a depth pre-pass) passes an EQUAL depth test.
+ */
 export const SCENE_VERT = `#version 300 es
 in vec3 position;
 in vec3 normal;
 uniform mat4 uViewProj;
 out vec3 vPos;
 out vec3 vNormal;
+invariant gl_Position;
 void main() {
   vPos = position;
   vNormal = normal;
@@ -41,39 +45,88 @@ void main() {
 `;
 }
 
+const DEPTH_VERT = `#version 300 es
+in vec3 position;
+uniform mat4 uViewProj;
+void main() { gl_Position = uViewProj * vec4(position, 1.0); }
+`;
+/** A fragment shader that writes nothing useful: for depth-only draws. */
+export const DEPTH_FRAG = `#version 300 es
+precision highp float;
+out vec4 o;
+void main() { o = vec4(0.0); }
+`;
+
 /**
  * @param {WebGL2RenderingContext} gl
- * @param {{glsl: string, setUniforms: (p: twgl.ProgramInfo) => void}} cl clustered lighting (its chunk and uniforms)
+ * @param {{glsl: string, setUniforms: (p: twgl.ProgramInfo) => void, createForwardProgram?: (vs: string, fs: string, o?: {name?: string}) => any}} cl
+ *   clustered lighting (its chunk and uniforms)
  * @param {import('./geometry.js').MeshArrays} mesh
+ * @param {{variants?: boolean}} [opt] variants: draw with cl.createForwardProgram (the leanest build for
+ *   the last update(): no spot code without spots, no mask walk when nothing can overflow) instead of
+ *   one program with every feature compiled in
  */
-export function createSceneRenderer(gl, cl, mesh) {
-  const programInfo = twgl.createProgramInfo(gl, [SCENE_VERT, forwardFragment(cl.glsl)], {
-    errorCallback: (msg) => { throw new Error(`scene shader: ${msg}`); },
-  });
+export function createSceneRenderer(gl, cl, mesh, opt = {}) {
+  const onError = (/** @type {string} */ msg) => { throw new Error(`scene shader: ${msg}`); };
+  const forward = opt.variants && cl.createForwardProgram ? cl.createForwardProgram(SCENE_VERT, forwardFragment('#include "clustered"'), { name: 'scene' }) : null;
+  const fixed = forward ? null : twgl.createProgramInfo(gl, [SCENE_VERT, forwardFragment(cl.glsl)], { errorCallback: onError });
+  const programInfo = () => /** @type {twgl.ProgramInfo} */ (forward ? forward.programInfo : fixed);
   const bufferInfo = twgl.createBufferInfoFromArrays(gl, { position: mesh.position, normal: mesh.normal });
-  const vao = twgl.createVertexArrayInfo(gl, programInfo, bufferInfo);
+  // One vertex array per program: attribute locations are the linker's choice, per program.
+  /** @type {Map<WebGLProgram, twgl.VertexArrayInfo>} */ const vaos = new Map();
+  const vaoFor = (/** @type {twgl.ProgramInfo} */ p) => {
+    let v = vaos.get(p.program);
+    if (!v) vaos.set(p.program, v = twgl.createVertexArrayInfo(gl, p, bufferInfo));
+    return v;
+  };
+  const vao = vaoFor(programInfo());
+  /** @type {twgl.ProgramInfo | null} */ let depth = null;
   return {
-    programInfo,
+    /** The program the next draw uses. */
+    get programInfo() { return programInfo(); },
+    /** Which features that program compiles in ({spots, overflow}), or null for the one fixed program. */
+    get variant() { return forward ? forward.variant : null; },
+    /** Variants that failed to build (the general one serves instead); always [] for the fixed program. */
+    get errors() { return forward ? forward.errors : []; },
     vertexArrayInfo: vao,
     /**
      * @param {{viewProj: ArrayLike<number>, eye: ArrayLike<number>, mode?: number, albedo?: number[], roughness?: number,
      *          metallic?: number, exposure?: number, alpha?: number, clear?: boolean}} f
      */
     draw(f) {
-      gl.useProgram(programInfo.program);
-      twgl.setBuffersAndAttributes(gl, programInfo, vao);
-      cl.setUniforms(programInfo);
-      twgl.setUniforms(programInfo, {
+      const p = programInfo(), v = vaoFor(p);
+      gl.useProgram(p.program);
+      twgl.setBuffersAndAttributes(gl, p, v);
+      cl.setUniforms(p);
+      twgl.setUniforms(p, {
         uViewProj: f.viewProj, uEye: f.eye, uMode: f.mode ?? 0, uAlbedo: f.albedo ?? [0.8, 0.8, 0.8],
         uRoughness: f.roughness ?? 0.6, uMetallic: f.metallic ?? 0, uExposure: f.exposure ?? 1, uAlpha: f.alpha ?? 1,
       });
-      twgl.drawBufferInfo(gl, vao);
+      twgl.drawBufferInfo(gl, v);
       gl.bindVertexArray(null);
     },
+    /**
+     * A depth-only draw of the mesh, for cl.depthPrepass: `cl.depthPrepass(r.drawDepth(viewProj))`.
+     * @param {ArrayLike<number>} viewProj
+     */
+    drawDepth(viewProj) {
+      return (/** @type {WebGL2RenderingContext} */ g) => {
+        depth ||= twgl.createProgramInfo(g, [DEPTH_VERT, DEPTH_FRAG], { errorCallback: onError });
+        const v = vaoFor(depth);
+        g.useProgram(depth.program);
+        twgl.setBuffersAndAttributes(g, depth, v);
+        twgl.setUniforms(depth, { uViewProj: viewProj });
+        twgl.drawBufferInfo(g, v);
+        g.bindVertexArray(null);
+      };
+    },
     dispose() {
-      gl.deleteProgram(programInfo.program);
+      if (fixed) gl.deleteProgram(fixed.program);
+      forward?.dispose();
+      if (depth) gl.deleteProgram(depth.program);
       for (const a of Object.values(bufferInfo.attribs || {})) gl.deleteBuffer(a.buffer);
-      gl.deleteVertexArray(vao.vertexArrayObject);
+      for (const v of vaos.values()) gl.deleteVertexArray(v.vertexArrayObject || null);
+      vaos.clear();
     },
   };
 }

@@ -3,7 +3,6 @@
 // brute force (opaque, and transparent surfaces in front in "behind" mode), the lists have no
 // false negative against the reference with the same depth rules, and they get shorter.
 import { describe, expect, test } from 'vitest';
-import * as twgl from 'twgl.js';
 import { compareLists, createClusteredLighting, makeGrid, referenceCull, viewLights } from '../src/index.js';
 import { plazaLights, plazaMesh } from '../scenes/plaza.js';
 import { addWall, emptyMesh } from '../scenes/geometry.js';
@@ -22,12 +21,6 @@ async function evaluatedPerFragment(gl, cl, mesh, cam) {
 
 const W = 96, H = 64;
 
-function depthOnly(gl, mesh) {
-  const info = twgl.createProgramInfo(gl, ['#version 300 es\nin vec3 position;\nuniform mat4 uViewProj;\nvoid main() { gl_Position = uViewProj * vec4(position, 1.0); }',
-    '#version 300 es\nprecision highp float;\nout vec4 o;\nvoid main() { o = vec4(0.0); }']);
-  const buf = twgl.createBufferInfoFromArrays(gl, { position: mesh.position });
-  return (viewProj) => (g) => { g.useProgram(info.program); twgl.setBuffersAndAttributes(g, info, buf); twgl.setUniforms(info, { uViewProj: viewProj }); twgl.drawBufferInfo(g, buf); };
-}
 
 describe.each(['behind', 'range'])('depthCulling "%s"', (mode) => {
   test.each([
@@ -46,9 +39,9 @@ describe.each(['behind', 'range'])('depthCulling "%s"', (mode) => {
     };
     const plain = make('off'), cl = make(mode);
     plain.update({ view: cam.view, projection: cam.projection });
-    const depth = cl.depthPrepass(depthOnly(gl, mesh)(cam.viewProj));
-    cl.update({ view: cam.view, projection: cam.projection, depth });
     const r = createSceneRenderer(gl, cl, mesh), rp = createSceneRenderer(gl, plain, mesh);
+    const depth = cl.depthPrepass(r.drawDepth(cam.viewProj));
+    cl.update({ view: cam.view, projection: cam.projection, depth });
     const a = renderPixels(gl, r, { viewProj: cam.viewProj, eye: cam.eye, mode: 0 });
     const b = renderPixels(gl, r, { viewProj: cam.viewProj, eye: cam.eye, mode: 1 });
     const c = renderPixels(gl, rp, { viewProj: cam.viewProj, eye: cam.eye, mode: 0 });
@@ -83,9 +76,9 @@ test('"behind" keeps transparent surfaces in front of the opaque depth right', (
   cl.setLights(plazaLights(1024, { range: 5 }));
   cl.resize(W, H);
   const opaque = plazaMesh();
-  cl.update({ view: cam.view, projection: cam.projection, depth: cl.depthPrepass(depthOnly(gl, opaque)(cam.viewProj)) });
   const glass = addWall(addWall(emptyMesh(), [0, 2, 24], 10, 4, [0, 0, 1]), [3, 1.5, 18], 6, 3, [0, 0, 1]);
   const ro = createSceneRenderer(gl, cl, opaque), rg = createSceneRenderer(gl, cl, glass);
+  cl.update({ view: cam.view, projection: cam.projection, depth: cl.depthPrepass(ro.drawDepth(cam.viewProj)) });
   const draw = (mode) => ({ draw: () => {
     ro.draw({ viewProj: cam.viewProj, eye: cam.eye, mode });
     gl.enable(gl.BLEND); gl.blendFunc(gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA); gl.depthMask(false);

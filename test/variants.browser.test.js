@@ -2,10 +2,9 @@
 // spot and the overflow mask walk when no cluster can overflow (lightCount <= capacity), switches
 // back the moment the scene needs them, and renders exactly what the general program renders.
 import { expect, test } from 'vitest';
-import * as twgl from 'twgl.js';
 import { createClusteredLighting } from '../src/index.js';
 import { plazaLights, plazaMesh } from '../scenes/plaza.js';
-import { createSceneRenderer, forwardFragment, SCENE_VERT } from '../scenes/renderer.js';
+import { createSceneRenderer } from '../scenes/renderer.js';
 import { camera, compareImages, makeContext, renderPixels } from './helpers/gpu.js';
 
 const W = 64, H = 48;
@@ -15,18 +14,7 @@ test('the leanest correct variant, switched as the scene changes, same image as 
   const { gl } = makeContext(W, H);
   const cl = createClusteredLighting(gl, { maxLights: 1024, maxLightsPerCluster: 126, checkErrors: true });
   const general = createSceneRenderer(gl, cl, plazaMesh());
-  const forward = cl.createForwardProgram(SCENE_VERT, forwardFragment('#include "clustered"'));
-  const mesh = twgl.createBufferInfoFromArrays(gl, { position: plazaMesh().position, normal: plazaMesh().normal });
-  const managed = {
-    draw(f) {
-      const info = forward.programInfo;
-      gl.useProgram(info.program);
-      twgl.setBuffersAndAttributes(gl, info, mesh);
-      cl.setUniforms(info);
-      twgl.setUniforms(info, { uViewProj: f.viewProj, uEye: f.eye, uMode: 0, uAlbedo: [0.8, 0.8, 0.8], uRoughness: 0.6, uMetallic: 0, uExposure: 1, uAlpha: 1 });
-      twgl.drawBufferInfo(gl, mesh);
-    },
-  };
+  const managed = createSceneRenderer(gl, cl, plazaMesh(), { variants: true });
   const frame = { viewProj: cam.viewProj, eye: cam.eye };
   const check = (n, spots, want) => {
     const lights = plazaLights(n).map((l, i) => (i < spots ? { ...l, type: 'spot', direction: [0, -1, 0], outerConeAngle: 0.8, range: 6, intensity: 4 } : l));
@@ -34,7 +22,7 @@ test('the leanest correct variant, switched as the scene changes, same image as 
     cl.resize(W, H);
     cl.update({ view: cam.view, projection: cam.projection });
     expect(cl.features).toEqual(want);
-    expect(forward.variant).toEqual(want);
+    expect(managed.variant).toEqual(want);
     const a = renderPixels(gl, managed, frame), b = renderPixels(gl, general, frame), c = renderPixels(gl, general, { ...frame, mode: 1 });
     expect(compareImages(a, b).diffPixels).toBe(0);
     expect(compareImages(a, c).diffPixels).toBe(0);
@@ -44,7 +32,7 @@ test('the leanest correct variant, switched as the scene changes, same image as 
   check(100, 0, { spots: false, overflow: false }); // and at most `capacity` lights: no overflow walk either
   check(100, 3, { spots: true, overflow: false }); // a spot appears: spot code is back this very frame
   check(1024, 3, { spots: true, overflow: true }); // the general program
-  expect(forward.errors).toEqual([]);
+  expect(managed.errors).toEqual([]);
   expect(gl.getError()).toBe(gl.NO_ERROR);
-  forward.dispose(); general.dispose(); cl.dispose();
+  managed.dispose(); general.dispose(); cl.dispose();
 });

@@ -1,5 +1,6 @@
-// A loopback static server for the built engine page (no dev server: nothing is transformed
-// while an engine loads, so all three see byte-identical files).
+// A loopback static server for a built page (no dev server: nothing is transformed while an
+// engine loads or a benchmark case is timed, so every browser sees byte-identical files). Serves
+// the engine suite's page and the benchmark's (bench/serve.mjs).
 import fs from 'node:fs';
 import http from 'node:http';
 import path from 'node:path';
@@ -7,11 +8,11 @@ import path from 'node:path';
 const TYPES = { '.html': 'text/html; charset=utf-8', '.js': 'text/javascript; charset=utf-8', '.map': 'application/json' };
 
 /**
- * Serve `dir` on 127.0.0.1 at a free port.
- * @param {string} dir
+ * Serve `dir` on 127.0.0.1 at a free port; `url` is that of `page` in it.
+ * @param {string} dir @param {string} [page]
  * @returns {Promise<{url: string, close: () => Promise<void>}>}
  */
-export async function serve(dir) {
+export async function serve(dir, page = 'index.html') {
   const root = path.resolve(dir);
   const server = http.createServer((req, res) => {
     const rel = decodeURIComponent(new URL(req.url || '/', 'http://x').pathname);
@@ -23,7 +24,7 @@ export async function serve(dir) {
   await new Promise((r) => server.listen(0, '127.0.0.1', () => r(undefined)));
   const addr = /** @type {import('node:net').AddressInfo} */ (server.address());
   return {
-    url: `http://127.0.0.1:${addr.port}/index.html`,
+    url: `http://127.0.0.1:${addr.port}/${page}`,
     close: () => new Promise((r) => { server.closeAllConnections(); server.close(() => r()); }),
   };
 }
