@@ -1,0 +1,54 @@
+// The scene definitions every bench page shares (ours, Babylon.js, PlayCanvas, three.js): the
+// numbers come from scenes/plaza.js and scenes/indoor.js, so all engines render the same lights
+// from the same camera. The cut-off eps sets each light's range = sqrt(intensity / eps).
+
+import { mat4 } from 'gl-matrix';
+import { INDOOR_CAMERA, indoorLights, indoorMesh } from '../../scenes/indoor.js';
+import { PLAZA_CAMERA, PLAZA_MATERIAL, plazaLights, plazaMesh } from '../../scenes/plaza.js';
+
+/** The plaza's own cut-off: intensity 1, range 4 (bench/plaza.md) is eps = 1/16. */
+export const PLAZA_EPS = 1 / 16;
+
+/** The plaza seen from 1.6 m up at its edge, along a row of boxes: depth from 0.5 m to past the far side. */
+export const STREET_CAMERA = Object.freeze({ ...PLAZA_CAMERA, eye: [0.3, 1.6, 48], target: [0.3, 1.2, 0] });
+
+/**
+ * Lights, mesh, camera and material of one benchmark scene ('street' is the plaza from STREET_CAMERA).
+ * @param {'plaza' | 'street' | 'indoor'} name
+ * @param {number} n light count
+ * @param {number | null} eps cut-off (range = sqrt(I / eps)); null keeps the scene's own ranges
+ */
+export function sceneDef(name, n, eps) {
+  if (name === 'plaza' || name === 'street') {
+    const e = eps ?? PLAZA_EPS;
+    return { name, lights: plazaLights(n, { intensity: 1, range: Math.sqrt(1 / e) }), mesh: plazaMesh, camera: name === 'street' ? STREET_CAMERA : PLAZA_CAMERA, material: PLAZA_MATERIAL, eps: e };
+  }
+  if (name === 'indoor') {
+    let lights = indoorLights(n);
+    if (eps != null) lights = lights.map((l) => ({ ...l, range: Math.sqrt((l.intensity ?? 1) / eps) }));
+    return { name, lights, mesh: indoorMesh, camera: INDOOR_CAMERA, material: PLAZA_MATERIAL, eps };
+  }
+  throw new Error(`unknown scene ${name}`);
+}
+
+/**
+ * View, projection and view-projection of a scene camera at an aspect ratio (column-major).
+ * @param {{fovY: number, near: number, far: number, eye: readonly number[], target: readonly number[], up: readonly number[]}} c
+ * @param {number} aspect
+ */
+export function cameraMatrices(c, aspect) {
+  const view = mat4.lookAt(mat4.create(), /** @type {any} */ (c.eye), /** @type {any} */ (c.target), /** @type {any} */ (c.up));
+  const projection = mat4.perspective(mat4.create(), c.fovY, aspect, c.near, c.far);
+  const viewProj = mat4.multiply(mat4.create(), projection, view);
+  return { view, projection, viewProj, eye: [...c.eye] };
+}
+
+/** The 144 plaza boxes as {center, size} (bench/plaza.md), for engines that build their own meshes. */
+export function plazaBoxes() {
+  const out = [];
+  for (let ix = 0; ix < 12; ix++) for (let iz = 0; iz < 12; iz++) {
+    const h = 1 + ((ix * 7 + iz * 13) % 5);
+    out.push({ center: [(ix - 5.5) * 7, h / 2, (iz - 5.5) * 7], size: [2, h, 2] });
+  }
+  return out;
+}

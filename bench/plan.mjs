@@ -1,0 +1,128 @@
+// What a bench run measures: the case list of the tiny (test), quick and full runs. Cases come in
+// groups that share scene, light count, cut-off and resolution; a group runs in one page, its
+// methods interleaved frame by frame, after the group's physically based reference image. Sizes and budgets are chosen for software WebGL
+// (SwiftShader): brute force at 4,096 lights and 320x180 takes about 20 s per frame here.
+
+/** The plaza's nearest visible surface is 14 m deep, so slices start at 10 m instead of far/500 = 0.4 m. */
+const SLICE_NEAR = { plaza: 10, street: null, indoor: null };
+
+/**
+ * The "skip what a scene doesn't need" items (issue 7), each measured against the head grid with
+ * everything else equal, in the same page: library options, plus page switches (lean: the managed
+ * forward program in its leanest variant; still: the camera does not move, so update() skips).
+ */
+export const VARIANTS = {
+  'depth behind': { depthCulling: 'behind' },
+  'depth range': { depthCulling: 'range' },
+  'occupancy off': { occupancy: false },
+  'lean shader': { lean: true },
+  'lod 2 px': { lodPixels: 2 },
+  'unchanged frames': { still: true },
+};
+
+/**
+ * Our grids, named. Tile sizes are for 320x180 and scale with the width (12 px here is 48 px at
+ * 1280x720). 'head' is the configuration quoted in the ratios: picked from an interleaved grid
+ * experiment at 1,024 and 4,096 plaza lights before the run (in SwiftShader the compaction pass
+ * costs about 5 us per cluster, so fewer, deeper clusters win); every grid is reported.
+ */
+export const GRIDS = {
+  head: { tileSize: 12, slices: 48, sliceNear: 'scene', capacity: 126, maskFormat: 'float' },
+  rgba8: { tileSize: 12, slices: 48, sliceNear: 'scene', capacity: 126, maskFormat: 'rgba8' },
+  t8: { tileSize: 8, slices: 48, sliceNear: 'scene', capacity: 126, maskFormat: 'float' },
+  t16: { tileSize: 16, slices: 48, sliceNear: 'scene', capacity: 126, maskFormat: 'float' },
+  t32: { tileSize: 32, slices: 48, sliceNear: 'scene', capacity: 126, maskFormat: 'float' },
+  s24: { tileSize: 12, slices: 24, sliceNear: null, capacity: 126, maskFormat: 'float' },
+  s96: { tileSize: 12, slices: 96, sliceNear: 'scene', capacity: 126, maskFormat: 'float' },
+  c32: { tileSize: 12, slices: 48, sliceNear: 'scene', capacity: 32, maskFormat: 'float' },
+  t16s24: { tileSize: 16, slices: 24, sliceNear: null, capacity: 126, maskFormat: 'float' },
+  lib: { tileSize: 32, slices: 24, sliceNear: null, capacity: 126, maskFormat: 'auto', unscaled: true }, // the library defaults as they are
+};
+
+/**
+ * three.js puts every light in fragment uniforms: 1,024 lights already fail to link (measured by
+ * every run), so larger counts are not tried. Babylon.js and PlayCanvas run at every count and
+ * report their own limits (the page says why a count is not supported).
+ */
+const SKIP = { three: 1024 };
+
+/**
+ * @param {string} grid @param {string} scene @param {number} width
+ */
+function gridOf(grid, scene, width) {
+  const g = GRIDS[/** @type {keyof typeof GRIDS} */ (grid)];
+  const tileSize = g.unscaled ? g.tileSize : Math.max(1, Math.round((g.tileSize * width) / 320));
+  return { name: grid, tileSize, slices: g.slices, sliceNear: g.sliceNear === 'scene' ? SLICE_NEAR[/** @type {'plaza'} */ (scene)] : g.sliceNear, capacity: g.capacity, maskFormat: g.maskFormat };
+}
+
+/**
+ * One group: the methods to interleave at one scene / light count / eps / resolution.
+ * @param {{scene: string, lights: number, eps: number | null, width: number, height: number, tag: string}} g
+ * @param {{grids?: string[], cpu?: boolean, brute?: boolean, engines?: string[], variants?: string[]}} m
+ */
+function group(g, m) {
+  /** @type {any[]} */ const cases = [];
+  for (const grid of m.grids || ['head']) cases.push({ ...g, page: 'ours', method: 'gpu-clustered', grid: gridOf(grid, g.scene, g.width), variant: null });
+  for (const v of m.variants || []) cases.push({ ...g, page: 'ours', method: 'gpu-clustered', grid: gridOf('head', g.scene, g.width), variant: { name: v, ...VARIANTS[/** @type {keyof typeof VARIANTS} */ (v)] } });
+  if (m.cpu) cases.push({ ...g, page: 'ours', method: 'cpu-clustered', grid: gridOf('head', g.scene, g.width) });
+  if (m.brute) cases.push({ ...g, page: 'ours', method: 'brute-force', grid: gridOf('head', g.scene, g.width) });
+  for (const e of m.engines || []) {
+    const max = SKIP[/** @type {'three'} */ (e)];
+    if (g.scene !== 'plaza') continue;
+    cases.push({ ...g, page: e, method: e, grid: null, skip: max !== undefined && g.lights > max ? `not run: three.js failed to link at ${max} lights (its uniforms hold every light)` : null });
+  }
+  return { key: `${g.scene}/${g.lights}/${g.eps ?? 'scene'}/${g.width}x${g.height}`, ...g, cases, noReference: /** @type {string | null} */ (null) };
+}
+
+const ENGINES = ['babylon', 'playcanvas', 'three'];
+const R = { width: 320, height: 180 };
+const halvings = (/** @type {number} */ k) => Array.from({ length: k }, (_, i) => 1 / 16 / 2 ** i);
+/** Issue 7's rows: the canonical plaza view and a deep street view (most depth to cull), 4,096 lights. */
+const skipGroups = () => ['plaza', 'street'].map((scene) => group({ scene, lights: 4096, eps: 1 / 16, ...R, tag: 'skip' }, { variants: Object.keys(VARIANTS) }));
+
+/**
+ * The run plan.
+ * @param {'tiny' | 'quick' | 'full'} mode
+ */
+export function makePlan(mode) {
+  /** @type {any[]} */ const groups = [];
+  if (mode === 'tiny') {
+    const t = { scene: 'plaza', lights: 32, eps: 1 / 16, width: 128, height: 72, tag: 'tiny' };
+    groups.push(group(t, { grids: ['head'], cpu: true, brute: true, engines: ENGINES }));
+    groups.push(group({ ...t, scene: 'indoor', eps: null }, { grids: ['head'] }));
+    groups.push(group({ ...t, scene: 'street', tag: 'skip' }, { variants: Object.keys(VARIANTS) }));
+    return { mode, protocol: { warmup: 2, frames: 5, minFrames: 5, budgetMs: 300 }, groups, checkBuckets: true };
+  }
+  if (mode === 'quick') {
+    // About 4 minutes on 2 idle cores; brute force at 4,096 lights is 6 frames of ~15 s.
+    for (const n of [1024, 4096]) groups.push(group({ scene: 'plaza', lights: n, eps: 1 / 16, ...R, tag: 'lights' }, { grids: n === 4096 ? ['head', 'rgba8'] : ['head'], cpu: true, brute: true, engines: ENGINES }));
+    groups.push(group({ scene: 'plaza', lights: 256, eps: 1 / 16, ...R, tag: 'lights' }, { engines: ['three'] }));
+    groups.push(group({ scene: 'indoor', lights: 1024, eps: null, ...R, tag: 'lights' }, { cpu: true }));
+    groups.push(group({ scene: 'plaza', lights: 1024, eps: 1 / 64, ...R, tag: 'eps' }, {}));
+    groups.push(...skipGroups());
+    return { mode, groups, checkBuckets: false, protocol: { warmup: 3, frames: 30, minFrames: 5, budgetMs: 2500 } };
+  }
+  const counts = [256, 1024, 4096, 16384, 65536];
+  for (const n of counts) {
+    const g = group({ scene: 'plaza', lights: n, eps: 1 / 16, ...R, tag: 'lights' }, { grids: n === 1024 ? ['head', 'rgba8', 't16s24'] : ['head', 'rgba8'], cpu: true, brute: n <= 4096, engines: ENGINES });
+    groups.push(g);
+  }
+  // Brute force at 16,384 lights is ~80 s a frame at 320x180 here: measured at 160x90 instead, with ours beside it.
+  const low = group({ scene: 'plaza', lights: 16384, eps: 1 / 16, width: 160, height: 90, tag: 'lowres' }, { cpu: true, brute: true });
+  groups.push(low);
+  for (const n of counts.slice(0, 4)) {
+    const g = group({ scene: 'indoor', lights: n, eps: null, ...R, tag: 'lights' }, { cpu: true, brute: n <= 1024 });
+    // Every light shaded at every pixel with no range: ~30 minutes here at 16,384 indoor lights.
+    if (n > 4096) g.noReference = 'no reference image: the physical reference of 16,384 indoor lights takes ~30 min here';
+    groups.push(g);
+  }
+  // Cut-off sweep (1,024 plaza lights): range = sqrt(1 / eps); two grids, the CPU culler, brute force.
+  for (const eps of halvings(5).slice(1)) groups.push(group({ scene: 'plaza', lights: 1024, eps, ...R, tag: 'eps' }, { grids: ['head', 't16s24'], cpu: true, brute: true }));
+  groups.push(...skipGroups());
+  groups.push(group({ scene: 'plaza', lights: 4096, eps: 1 / 16, ...R, tag: 'grid' }, { grids: ['t8', 't16', 't32', 's24', 's96', 'c32', 't16s24', 'lib'] }));
+  // The headline light count at the canonical 1280x720 (no brute force: ~3 minutes a frame here).
+  const hd = group({ scene: 'plaza', lights: 4096, eps: 1 / 16, width: 1280, height: 720, tag: 'hd' }, { cpu: true, engines: ['babylon', 'playcanvas'] });
+  hd.noReference = 'no reference image at 1280x720 (the physical reference takes ~8 min there); see the 320x180 rows for errors';
+  groups.push(hd);
+  return { mode, groups, checkBuckets: false, protocol: { warmup: 10, frames: 40, minFrames: 5, budgetMs: 8000 } };
+}

@@ -1,0 +1,169 @@
+// The numbers a run is quoted by: ratios measured side by side (ours against brute force, the CPU
+// culler and each other engine), the cut-off sweep's growth per halving of eps, CPU time against
+// light count, false negatives; and the Markdown/console tables that show them.
+
+const HEAD = (/** @type {any} */ c) => c.method === 'gpu-clustered' && c.grid?.name === 'head' && !c.variant;
+const ok = (/** @type {any} */ c) => c && !c.failed && c.msMedian != null;
+const f = (/** @type {number | null | undefined} */ v, d = 1) => (v == null || !Number.isFinite(v) ? '-' : v.toFixed(d));
+const ms = (/** @type {any} */ v) => (v == null ? '-' : v >= 1000 ? `${(v / 1000).toFixed(2)} s` : `${v.toFixed(0)} ms`);
+const epsName = (/** @type {number | null} */ e) => (e ? `1/${Math.round(1 / e)}` : 'scene');
+
+/** @param {any} r the result object */
+export function summarize(r) {
+  const cases = r.cases;
+  const groups = [...new Set(cases.map((/** @type {any} */ c) => c.group))];
+  const ratios = groups.map((g) => {
+    const cs = cases.filter((/** @type {any} */ c) => c.group === g), ours = cs.find(HEAD);
+    if (!ok(ours)) return null;
+    /** @type {Record<string, number | null>} */ const vs = {};
+    for (const c of cs) if (c !== ours && ok(c) && !(c.method === 'gpu-clustered')) vs[c.method] = c.msMedian / ours.msMedian;
+    return { group: g, scene: ours.scene, lights: ours.lights, eps: ours.eps, width: ours.width, height: ours.height, oursMs: ours.msMedian, slowerBy: vs };
+  }).filter(Boolean);
+  const at = (/** @type {string} */ scene, /** @type {number} */ n, w = 320) => ratios.find((x) => x.scene === scene && x.lights === n && x.eps === 1 / 16 && x.width === w);
+  const key = at('plaza', 4096) || at('plaza', 32, 128);
+  const engines = ['babylon', 'playcanvas', 'three'].map((e) => {
+    const rs = ratios.filter((x) => x.scene === 'plaza' && x.slowerBy[e] != null);
+    const fails = cases.filter((/** @type {any} */ c) => c.method === e && c.failed).map((/** @type {any} */ c) => ({ lights: c.lights, width: c.width, why: c.failed }));
+    return { engine: r.engines?.[e] || e, method: e, ratios: rs.map((x) => ({ lights: x.lights, width: x.width, height: x.height, ratio: x.slowerBy[e] })), met: rs.length ? rs.every((x) => x.slowerBy[e] > 1) : null, notRun: fails };
+  });
+  // Cut-off sweep on the head grid: light-cluster pairs and evaluated lights per halving of eps.
+  const sweep = cases.filter((/** @type {any} */ c) => HEAD(c) && ok(c) && c.scene === 'plaza' && c.lights === (key?.lights === 32 ? 32 : 1024) && c.width === 320 && c.eps)
+    .sort((/** @type {any} */ a, /** @type {any} */ b) => b.eps - a.eps)
+    .map((/** @type {any} */ c) => ({ eps: c.eps, range: c.range, msMedian: c.msMedian, maxAbs: c.error?.maxAbs ?? null, psnr: c.error?.psnr ?? null, pairs: c.clusterStats?.lightClusterPairs ?? null, evaluated: c.culling?.evaluatedPerFragment?.mean ?? null, reaching: c.culling?.reachingPerFragment?.mean ?? null }));
+  const growth = (/** @type {string} */ k) => {
+    const g = [];
+    // Per halving of eps, also between points more than one halving apart.
+    for (let i = 1; i < sweep.length; i++) if (sweep[i][k] && sweep[i - 1][k]) g.push((sweep[i][k] / sweep[i - 1][k]) ** (1 / Math.log2(sweep[i - 1].eps / sweep[i].eps)));
+    return { perHalving: g, geometricMean: g.length ? Math.exp(g.reduce((s, x) => s + Math.log(x), 0) / g.length) : null };
+  };
+  const cpu = cases.filter((/** @type {any} */ c) => HEAD(c) && ok(c) && c.tag === 'lights' && c.scene === 'plaza').sort((/** @type {any} */ a, /** @type {any} */ b) => a.lights - b.lights)
+    .map((/** @type {any} */ c) => ({ lights: c.lights, cpuMsPerFrame: c.cpuMsPerFrame }));
+  const cpuVals = cpu.map((x) => x.cpuMsPerFrame);
+  const withCulling = cases.filter((/** @type {any} */ c) => c.culling);
+  const fn = withCulling.reduce((s, /** @type {any} */ c) => s + c.culling.falseNegatives, 0);
+  return {
+    ratios,
+    skips: skipRows(cases),
+    targets: {
+      bruteForce20x: key ? { at: `${key.scene}, ${key.lights} lights, ${key.width}x${key.height}`, ratio: key.slowerBy['brute-force'] ?? null, met: key.slowerBy['brute-force'] != null ? key.slowerBy['brute-force'] >= 20 : null } : null,
+      fasterThanEngines: engines,
+      cpuFlat: { perLights: cpu, maxOverMin: cpuVals.length > 1 ? Math.max(...cpuVals) / Math.min(...cpuVals) : null },
+      zeroFalseNegatives: { cases: withCulling.length, falseNegatives: fn, met: withCulling.length ? fn === 0 : null },
+    },
+    epsSweep: { lights: sweep.length ? (key?.lights === 32 ? 32 : 1024) : null, points: sweep, pairs: growth('pairs'), evaluated: growth('evaluated'), reaching: growth('reaching'), predicted: 2 ** 1.5 },
+  };
+}
+
+/**
+ * Issue 7's rows: each "skip" item against the head grid beside it (same group, interleaved):
+ * speed-up = baseline ms / item ms, the error against the physical reference with and without it,
+ * lights evaluated per fragment with and without it.
+ * @param {any[]} cases
+ */
+function skipRows(cases) {
+  return cases.filter((c) => c.tag === 'skip' && c.variant).map((c) => {
+    const base = cases.find((b) => b.group === c.group && HEAD(b));
+    const both = ok(c) && ok(base);
+    return {
+      scene: c.scene, lights: c.lights, width: c.width, height: c.height, item: c.variant.name, msMedian: c.msMedian, baselineMs: base?.msMedian ?? null,
+      speedup: both ? base.msMedian / c.msMedian : null,
+      maxAbs: c.error?.maxAbs ?? null, baselineMaxAbs: base?.error?.maxAbs ?? null, fracOver1: c.error?.fracPixelsOver1 ?? null, baselineFracOver1: base?.error?.fracPixelsOver1 ?? null,
+      evaluated: c.culling?.evaluatedPerFragment?.mean ?? null, baselineEvaluated: base?.culling?.evaluatedPerFragment?.mean ?? null,
+      falseNegatives: c.culling?.falseNegatives ?? null, failed: c.failed || base?.failed || null,
+    };
+  });
+}
+
+/** A case's name in tables and progress lines. @param {any} c */
+export function label(c) {
+  if (c.variant) return `gpu-clustered + ${c.variant.name}`;
+  if (c.method === 'gpu-clustered' || c.method === 'cpu-clustered') {
+    const g = c.grid;
+    return `${c.method} ${g.name} (${g.tileSize} px, ${g.slices} sl${g.sliceNear ? ` from ${g.sliceNear} m` : ''}, cap ${g.capacity}, ${g.maskFormatUsed || g.maskFormat})`;
+  }
+  return c.engine ? `${c.method} (${c.engine.split(' ').pop()})` : c.method;
+}
+
+/** @param {any} r */
+export function markdown(r) {
+  const s = r.summary, t = s.targets, L = [];
+  L.push(`Made by \`${r.command}\` on ${r.date.slice(0, 10)} at commit \`${r.commit.slice(0, 12)}\` (library: ${r.library || 'working tree'}), ${r.browser}, renderer **${r.renderer}** (software), ${r.machine}, in ${(r.durationS / 60).toFixed(1)} min.`);
+  L.push(`Every number below is a median of timed frames (each ended by a 1-pixel readPixels) at the resolution in its row; the methods of one scene, light count, cut-off and size ran in one page, each in its own WebGL context, interleaved frame by frame (A B C A B C ...). Software rendering makes absolute times meaningless: read the ratios.`, '');
+  L.push('| target | measured | met |', '|---|---|---|');
+  if (t.bruteForce20x) L.push(`| ours >= 20x faster than brute force (${t.bruteForce20x.at}) | ${f(t.bruteForce20x.ratio)}x | ${t.bruteForce20x.met ? 'yes' : t.bruteForce20x.met === false ? '**no**' : 'not measured'} |`);
+  for (const e of t.fasterThanEngines) {
+    const rs = e.ratios.map((/** @type {any} */ x) => `${x.lights}${x.width !== 320 ? ` at ${x.width}x${x.height}` : ''}: ${f(x.ratio, 2)}x`).join(', ');
+    L.push(`| ours faster than ${e.engine} (its time / ours, per light count) | ${rs || 'not measured'}${e.notRun.length ? `; not run at ${e.notRun.map((/** @type {any} */ x) => x.lights).join(', ')}` : ''} | ${e.met ? 'yes' : e.met === false ? '**no**' : '-'} |`);
+  }
+  L.push(`| CPU ms per frame flat in light count (ours, unchanged lights) | ${t.cpuFlat.perLights.map((/** @type {any} */ x) => `${x.lights}: ${f(x.cpuMsPerFrame)}`).join(', ')} ms; max/min ${f(t.cpuFlat.maxOverMin, 2)} | ${t.cpuFlat.maxOverMin == null ? '-' : t.cpuFlat.maxOverMin < 2 ? 'yes' : '**no**'} |`);
+  L.push(`| zero false negatives | ${t.zeroFalseNegatives.falseNegatives} in ${t.zeroFalseNegatives.cases} cases | ${t.zeroFalseNegatives.met ? 'yes' : '**no**'} |`, '');
+  L.push(...headline(r), '');
+  const e = s.epsSweep;
+  if (e.points.length) {
+    L.push(`Cut-off sweep (plaza, ${e.lights} lights, range = sqrt(1/eps), ours): light-cluster pairs grow ${f(e.pairs.geometricMean, 2)}x per halving of eps (predicted ${f(e.predicted, 2)}x), lights evaluated per fragment ${f(e.evaluated.geometricMean, 2)}x, lights reaching a fragment ${f(e.reaching.geometricMean, 2)}x.`, '');
+    L.push('| eps | range m | ms/frame | max abs error | PSNR dB | pairs | evaluated / fragment | reaching / fragment |', '|---|---|---|---|---|---|---|---|');
+    for (const p of e.points) L.push(`| ${epsName(p.eps)} | ${f(p.range, 2)} | ${ms(p.msMedian)} | ${f(p.maxAbs, 4)} | ${f(p.psnr)} | ${p.pairs ?? '-'} | ${f(p.evaluated)} | ${f(p.reaching)} |`);
+    L.push('');
+  }
+  if (s.skips?.length) {
+    L.push('Skip what a scene doesn\'t need (4,096 lights, 320x180, eps 1/16): each item beside the same configuration without it, in one page, interleaved. Speed-up = frame time without / with (> 1 saves time). Error = max abs against the physical reference, and the share of pixels off by more than 1/255; "same" = identical to without.', '');
+    L.push('| scene | item | ms without | ms with | speed-up | max abs err (without -> with) | >1/255 | evaluated / fragment (without -> with) | FN |', '|---|---|---|---|---|---|---|---|---|');
+    for (const k of s.skips) {
+      if (k.failed) { L.push(`| ${k.scene} | ${k.item} | failed: ${String(k.failed).replace(/\|/g, '/').slice(0, 100)} | | | | | | |`); continue; }
+      const same = k.maxAbs === k.baselineMaxAbs && k.fracOver1 === k.baselineFracOver1;
+      L.push(`| ${k.scene} | ${k.item} | ${ms(k.baselineMs)} | ${ms(k.msMedian)} | **${f(k.speedup, 2)}x** | ${same ? `same (${f(k.maxAbs, 4)})` : `${f(k.baselineMaxAbs, 4)} -> ${f(k.maxAbs, 4)}`} | ${same ? 'same' : `${f(100 * k.baselineFracOver1, 2)} -> ${f(100 * k.fracOver1, 2)} %`} | ${f(k.baselineEvaluated)} -> ${f(k.evaluated)} | ${k.falseNegatives ?? '-'} |`);
+    }
+    L.push('');
+  }
+  L.push('<details><summary>Every case</summary>', '');
+  L.push('| scene | lights | eps | size | method | ms median | p90 | frames | CPU ms | GPU ms by pass | max abs err | PSNR | >1/255 | evaluated mean/p99/max | FP ratio | FN |', '|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|');
+  for (const c of r.cases) {
+    const g = c.gpuMsByPass ? Object.entries(c.gpuMsByPass).filter(([, v]) => v != null).map(([k, v]) => `${k} ${f(/** @type {number} */ (v), /** @type {number} */ (v) < 10 ? 1 : 0)}`).join(', ') : '-';
+    const cu = c.culling;
+    const row = c.failed ? `${label(c)} | ${c.failed.replace(/\|/g, '/').slice(0, 140)} | | | | | | | | | | |`
+      : `${label(c)} | ${ms(c.msMedian)} | ${ms(c.msP90)} | ${c.frames} | ${f(c.cpuMsPerFrame)} | ${g} | ${c.error ? f(c.error.maxAbs, 4) : 'n/a'} | ${c.error ? f(c.error.psnr) : '-'} | ${c.error ? f(100 * c.error.fracPixelsOver1) + ' %' : '-'} | ${cu ? `${f(cu.evaluatedPerFragment.mean)} / ${cu.evaluatedPerFragment.p99} / ${cu.evaluatedPerFragment.max}` : '-'} | ${cu ? f(cu.falsePositiveRatio, 2) : '-'} | ${cu ? cu.falseNegatives : '-'} |`;
+    L.push(`| ${c.scene} | ${c.lights}${c.lightsUsed != null && c.lightsUsed !== c.lights ? ` (${c.lightsUsed} used)` : ''} | ${epsName(c.eps)} | ${c.width}x${c.height} | ${row}`);
+  }
+  L.push('', '</details>', '', 'n/a: no comparable image (see `errorNote` in latest.json). FP ratio = lights evaluated / lights reaching, summed over visible fragments. Engines: ' + Object.values(r.engines).join(', ') + '.');
+  return L.join('\n') + '\n';
+}
+
+/** @param {any} r */
+export function consoleTable(r) {
+  const rows = r.cases.map((/** @type {any} */ c) => [c.scene, String(c.lights), epsName(c.eps), `${c.width}x${c.height}`, label(c).slice(0, 60), c.failed ? `FAILED: ${c.failed.slice(0, 50)}` : ms(c.msMedian), String(c.frames), f(c.cpuMsPerFrame), c.error ? f(c.error.maxAbs, 4) : '-', c.culling ? f(c.culling.evaluatedPerFragment.mean) : '-', c.culling ? String(c.culling.falseNegatives) : '-']);
+  const head = ['scene', 'lights', 'eps', 'size', 'method', 'median', 'frames', 'cpu ms', 'max err', 'eval/frag', 'FN'];
+  const w = head.map((h, i) => Math.max(h.length, ...rows.map((/** @type {string[]} */ x) => x[i].length)));
+  const line = (/** @type {string[]} */ x) => x.map((v, i) => v.padEnd(w[i])).join('  ');
+  const t = r.summary.targets;
+  const lines = [line(head), ...rows.map(line), ''];
+  if (t.bruteForce20x) lines.push(`ours vs brute force (${t.bruteForce20x.at}): ${f(t.bruteForce20x.ratio)}x (target 20x: ${t.bruteForce20x.met ? 'met' : 'NOT met'})`);
+  for (const e of t.fasterThanEngines) lines.push(`${e.engine} / ours: ${e.ratios.map((/** @type {any} */ x) => `${x.lights}: ${f(x.ratio, 2)}x`).join(', ') || 'not measured'}`);
+  lines.push(`false negatives: ${t.zeroFalseNegatives.falseNegatives} in ${t.zeroFalseNegatives.cases} cases; pairs per halving of eps: ${f(r.summary.epsSweep.pairs.geometricMean, 2)}x (predicted 2.83x)`);
+  return lines.join('\n');
+}
+
+/**
+ * The plaza light sweep at 320x180 as one table: per method and light count, the median frame
+ * and how many times our time it is (measured in the same page, interleaved).
+ * @param {any} r
+ */
+function headline(r) {
+  const cs = r.cases.filter((/** @type {any} */ c) => c.scene === 'plaza' && c.tag === 'lights' && c.width === 320 && c.eps === 1 / 16);
+  const counts = [...new Set(cs.map((/** @type {any} */ c) => c.lights))].sort((a, b) => a - b);
+  if (!counts.length) return [];
+  const rows = [...new Map(cs.map((/** @type {any} */ c) => [c.method === 'gpu-clustered' ? `${c.method} ${c.grid.name}` : c.method, c])).entries()];
+  const ours = (/** @type {number} */ n) => cs.find((/** @type {any} */ c) => HEAD(c) && c.lights === n);
+  const L = [`Plaza, 320x180, eps 1/16 (range 4 m): median ms per frame, and in brackets that time over ours (gpu-clustered ${cs.find(HEAD)?.grid ? `${cs.find(HEAD).grid.tileSize} px tiles, ${cs.find(HEAD).grid.slices} slices` : ''}) measured beside it.`, ''];
+  L.push(`| method | ${counts.join(' | ')} |`, `|---|${counts.map(() => '---').join('|')}|`);
+  for (const [name, any] of rows) {
+    const cells = counts.map((n) => {
+      const c = cs.find((/** @type {any} */ x) => x.lights === n && (x.method === 'gpu-clustered' ? `${x.method} ${x.grid.name}` : x.method) === name);
+      if (!c) return '-';
+      if (c.failed) return /not run|not supported|link/.test(c.failed) ? (/link/.test(c.failed) ? 'fails to link' : 'not supported') : 'failed';
+      const o = ours(n), ratio = o && ok(o) && c !== o ? ` (${f(c.msMedian / o.msMedian, 2)}x)` : '';
+      return `${ms(c.msMedian)}${ratio}${c.lightsUsed != null && c.lightsUsed !== c.lights ? `, ${c.lightsUsed} lights used` : ''}`;
+    });
+    L.push(`| ${any.engine || name} | ${cells.join(' | ')} |`);
+  }
+  return L;
+}

@@ -1,0 +1,135 @@
+#!/usr/bin/env node
+// `npm run bench` [-- --quick | --tiny] [--browser chromium|firefox] [--out DIR] [--lib REV]
+// Builds the bench pages, drives one headless browser through the plan (plan.mjs): per group the
+// physically based reference first, then its methods interleaved frame by frame, a fresh browser
+// context per group. Prints progress, then a table; writes latest.json, latest.md and two SVG plots.
+import { execSync } from 'node:child_process';
+import fs from 'node:fs';
+import path from 'node:path';
+import { launch } from './browser.mjs';
+import { caseSeconds, clock } from './estimate.mjs';
+import { makePlan } from './plan.mjs';
+import { ENGINE_VERSIONS, makeRecord, validateResults } from './record.mjs';
+import { consoleTable, label, markdown, summarize } from './report.mjs';
+import { buildPages, librarySnapshot, ROOT, serve } from './serve.mjs';
+import { timeVsError, timeVsLights } from './svg.mjs';
+
+const epsName = (/** @type {number | null} */ e) => (e ? `1/${Math.round(1 / e)}` : 'scene');
+
+/** @param {string[]} argv */
+function parseArgs(argv) {
+  const o = { mode: /** @type {'tiny' | 'quick' | 'full'} */ ('full'), browser: 'chromium', out: path.join(ROOT, 'bench/results'), lib: /** @type {string | null} */ (null) };
+  for (let i = 0; i < argv.length; i++) {
+    const a = argv[i];
+    if (a === '--quick') o.mode = 'quick';
+    else if (a === '--tiny') o.mode = 'tiny';
+    else if (a === '--full') o.mode = 'full';
+    else if (a === '--browser') o.browser = argv[++i];
+    else if (a === '--out') o.out = path.resolve(argv[++i]);
+    else if (a === '--lib') o.lib = argv[++i];
+    else if (a === '--help' || a === '-h') { console.log('usage: node bench/run.mjs [--quick | --tiny] [--browser chromium|firefox] [--out DIR] [--lib REV]\n  --lib REV: measure the library (src, passes, glsl, scenes) of commit REV instead of the working tree'); process.exit(0); }
+    else throw new Error(`unknown argument ${a} (try --help)`);
+  }
+  return o;
+}
+
+const pkgVersion = (/** @type {string} */ name) => JSON.parse(fs.readFileSync(path.join(ROOT, 'node_modules', name, 'package.json'), 'utf8')).version;
+/** HEAD's hash, with "+uncommitted" when the library or the bench differ from it. */
+function commit() {
+  try {
+    const h = execSync('git rev-parse HEAD', { cwd: ROOT, encoding: 'utf8' }).trim();
+    const dirty = (/** @type {string} */ paths) => !!execSync(`git status --porcelain -- ${paths}`, { cwd: ROOT, encoding: 'utf8' }).trim();
+    return { hash: h + (dirty('src passes glsl scenes bench') ? '+uncommitted' : ''), libraryDirty: dirty('src passes glsl scenes') };
+  } catch { return { hash: 'unknown (not a git checkout)', libraryDirty: true }; }
+}
+
+/**
+ * Run a plan; returns the result object (also written to o.out).
+ * @param {ReturnType<typeof parseArgs>} o
+ */
+export async function runBench(o) {
+  const t0 = Date.now(), started = commit(); // HEAD may move while a long run goes on
+  const plan = makePlan(o.mode);
+  Object.assign(ENGINE_VERSIONS, { babylon: `@babylonjs/core ${pkgVersion('@babylonjs/core')}`, playcanvas: `playcanvas ${pkgVersion('playcanvas')}`, three: `three ${pkgVersion('three')}` });
+  let id = 0;
+  for (const g of plan.groups) for (const c of g.cases) Object.assign(c, { id: id++, groupKey: g.key });
+  const groups = plan.groups.map((g) => ({ ...g, cases: g.cases.filter((/** @type {any} */ c) => !c.skip) })).filter((g) => g.cases.length);
+  const total = groups.reduce((s, g) => s + g.cases.length, 0);
+  const est = groups.map((g) => (g.noReference ? 0 : caseSeconds({ ...g, method: 'reference' }, plan.protocol, true)) + g.cases.reduce((s, c) => s + caseSeconds(c, plan.protocol, true), 0));
+  console.log(`bench: ${o.mode} run, ${groups.length} groups, ${total} cases (${id - total} not run), methods interleaved frame by frame, browser ${o.browser}; estimate ${clock(est.reduce((a, b) => a + b, 0))}`);
+  const snap = o.lib ? librarySnapshot(o.lib) : null;
+  if (snap) console.log(`bench: library and scenes from commit ${snap.hash}`);
+  const dir = await buildPages({ log: (s) => console.log(`bench: ${s}`), lib: snap?.dir });
+  const server = await serve(dir, 'group.html');
+  let browser = await launch(/** @type {any} */ (o.browser));
+  const browserName = `${browser.name} ${browser.version}`;
+  console.log(`bench: ${browserName}`);
+  /** @type {Map<number, any>} */ const results = new Map();
+  /** @type {Map<string, string>} */ const refNotes = new Map();
+  let info = null, spent = 0, spentEst = 0, done = 0;
+  try {
+    for (const [gi, g] of groups.entries()) {
+      const scale = spentEst > 60 ? Math.min(4, Math.max(0.3, spent / spentEst)) : 1;
+      const left = est.slice(gi).reduce((a, b) => a + b, 0) * scale;
+      console.log(`[group ${gi + 1}/${groups.length}] ${g.scene}, ${g.lights} lights, eps ${epsName(g.eps)}, ${g.width}x${g.height}: cases ${done + 1}-${done + g.cases.length} of ${total} (~${clock(left)} left)`);
+      const batch = Math.max(64, Math.floor(2 ** 25 / (g.width * g.height)));
+      const pageCase = (/** @type {any} */ c) => ({ page: c.page, scene: c.scene, method: c.method, lights: c.lights, width: c.width, height: c.height, eps: c.eps, ...(c.grid || {}), variant: c.variant || null, batch, checkBuckets: plan.checkBuckets });
+      const cfg = {
+        reference: g.noReference ? null : pageCase({ ...g, page: 'ours', method: 'reference', grid: { tileSize: 32, slices: 24, capacity: 126, maskFormat: 'auto' } }),
+        methods: g.cases.map(pageCase), protocol: plan.protocol, measure: { image: true, counting: true },
+      };
+      if (g.noReference) refNotes.set(g.key, g.noReference);
+      const ts = Date.now();
+      const caseName = (/** @type {number} */ k) => `  case ${done + 1 + k}/${total} ${label(g.cases[k])}`;
+      const onLog = (/** @type {string} */ line) => {
+        const m = /^(setup|measure) (\d+)(?: (.*))?$/.exec(line);
+        if (!m) console.log(line === 'timing' ? `  timing ${g.cases.length} method(s) interleaved (~${clock(est[gi] * scale)} for this group)` : `  ${line}`);
+        else if (m[1] === 'setup' && !m[3]) console.log(`${caseName(+m[2])}: setting up`);
+        else if (m[1] === 'setup' && m[3] !== 'done') console.log(`${caseName(+m[2])}: ${m[3]}`);
+        else if (m[1] === 'measure') console.log(`${caseName(+m[2])}: measuring (lists, culling counts, image error)`);
+      };
+      const r = await browser.runGroup(server.url, cfg, Math.max(300, 6 * est[gi]) * 1000, onLog);
+      if (r.failed && /closed|crash|disconnected|Target/i.test(r.failed)) { await browser.close(); browser = await launch(/** @type {any} */ (o.browser)); }
+      const took = (Date.now() - ts) / 1000;
+      spent += took; spentEst += est[gi];
+      info ||= r.info || null;
+      if (r.reference?.failed) refNotes.set(g.key, `the reference failed: ${r.reference.failed}`);
+      g.cases.forEach((c, k) => {
+        const m = r.failed ? { failed: `group failed: ${r.failed}` } : r.methods[k] || { failed: 'no result' };
+        results.set(c.id, { ...m, consoleErrors: r.consoleErrors });
+        const med = m.ms?.length ? [...m.ms].sort((a, b) => a - b)[m.ms.length >> 1] : null;
+        console.log(`${caseName(k)}: ${m.failed ? `FAILED (${m.failed})` : `${med >= 1000 ? `${(med / 1000).toFixed(2)} s` : `${med.toFixed(0)} ms`}/frame, median of ${m.ms.length}`}`);
+      });
+      done += g.cases.length;
+      console.log(`  group took ${clock(took)}`);
+    }
+  } finally {
+    await browser.close();
+    await server.close();
+    fs.rmSync(dir, { recursive: true, force: true });
+  }
+  const cases = plan.groups.flatMap((g) => g.cases).map((c) => makeRecord(c, c.skip ? { failed: c.skip } : results.get(c.id) || { failed: 'not run' }, { refNote: refNotes.get(c.groupKey) }));
+  const result = {
+    command: `npm run bench${o.mode === 'full' ? '' : ` -- --${o.mode}`}${o.browser !== 'chromium' ? ` --browser ${o.browser}` : ''}`, mode: o.mode,
+    browser: browserName, renderer: info?.renderer || 'unknown', userAgent: info?.userAgent || null,
+    date: new Date(t0).toISOString(), commit: started.hash,
+    library: snap ? `src, passes, glsl, scenes of commit ${snap.hash}` : `working tree${started.libraryDirty ? ' (with uncommitted changes)' : ''}`, durationS: Math.round((Date.now() - t0) / 1000), interleaving: 'frame by frame: every method of a group in its own context in one page, round-robin', protocol: plan.protocol,
+    engines: { ...ENGINE_VERSIONS }, machine: `${(await import('node:os')).cpus().length} cores, no GPU (software WebGL)`,
+    cases,
+  };
+  /** @type {any} */ (result).summary = summarize(result);
+  const problems = validateResults(result);
+  if (problems.length) console.log(`bench: schema problems: ${problems.slice(0, 10).join('; ')}`);
+  fs.mkdirSync(o.out, { recursive: true });
+  fs.writeFileSync(path.join(o.out, 'latest.json'), JSON.stringify(result, null, 1) + '\n');
+  fs.writeFileSync(path.join(o.out, 'latest.md'), markdown(result));
+  fs.writeFileSync(path.join(o.out, 'time-vs-error.svg'), timeVsError(result));
+  fs.writeFileSync(path.join(o.out, 'time-vs-lights.svg'), timeVsLights(result));
+  console.log(consoleTable(result));
+  console.log(`bench: ${cases.length} cases in ${clock(result.durationS)}; wrote ${path.relative(process.cwd(), o.out) || '.'}/latest.{json,md}, time-vs-error.svg, time-vs-lights.svg`);
+  return result;
+}
+
+if (import.meta.url === `file://${process.argv[1]}`) {
+  runBench(parseArgs(process.argv.slice(2))).catch((e) => { console.error(e); process.exit(1); });
+}

@@ -1,0 +1,51 @@
+// The benchmark harness end to end on a tiny plan (plaza and indoor, 32 lights, 128x72, every
+// method and engine page, and the street view with every "skip" item): `node bench/run.mjs --tiny --out <tmp>` must write the four result
+// files, and latest.json must follow the schema. Speed is not asserted; correctness facts that
+// hold at any speed are (no false negatives, the bucket grid agrees with the full loop).
+import { spawnSync } from 'node:child_process';
+import fs from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { describe, expect, it } from 'vitest';
+import { VARIANTS } from '../bench/plan.mjs';
+import { validateResults } from '../bench/record.mjs';
+
+const ROOT = fileURLToPath(new URL('..', import.meta.url));
+
+describe('bench (tiny run, Chromium)', () => {
+  it('writes latest.json (valid schema), latest.md and both plots', () => {
+    const out = fs.mkdtempSync(path.join(os.tmpdir(), 'bench-tiny-'));
+    const r = spawnSync(process.execPath, ['bench/run.mjs', '--tiny', '--out', out], { cwd: ROOT, encoding: 'utf8', timeout: 240_000 });
+    expect(r.status, `${r.stdout}\n${r.stderr}`).toBe(0);
+    expect(r.stdout).toMatch(/\[group 1\/\d+\] plaza, 32 lights[\s\S]*case 1\/\d+ gpu-clustered/); // progress lines
+    const res = JSON.parse(fs.readFileSync(path.join(out, 'latest.json'), 'utf8'));
+    expect(validateResults(res)).toEqual([]);
+    expect(res.renderer).toMatch(/\S/);
+    const methods = new Set(res.cases.map((/** @type {any} */ c) => c.method));
+    for (const m of ['gpu-clustered', 'cpu-clustered', 'brute-force', 'babylon', 'playcanvas', 'three']) expect(methods).toContain(m);
+    for (const c of res.cases) {
+      expect(c.failed, `case ${c.id} ${c.method}`).toBeNull();
+      expect(c.frames).toBeGreaterThanOrEqual(5);
+      if (c.method === 'playcanvas') { expect(c.error).toBeNull(); expect(c.errorNote).toMatch(/not comparable/); }
+      else expect(c.error, `${c.method} error`).not.toBeNull();
+      if (c.culling) {
+        expect(c.culling.falseNegatives).toBe(0);
+        if (c.culling.bucketCheck) expect(c.culling.bucketCheck.mismatchedPixels).toBe(0);
+      }
+    }
+    // Same falloff, same shading: our three methods give one image, so one error.
+    const ours = res.cases.filter((/** @type {any} */ c) => c.scene === 'plaza' && ['gpu-clustered', 'cpu-clustered', 'brute-force'].includes(c.method));
+    expect(new Set(ours.map((/** @type {any} */ c) => c.error.maxAbs)).size).toBe(1);
+    // Issue 7's rows: every item of the plan beside its baseline, exact items with the baseline's error.
+    expect(res.summary.skips.map((/** @type {any} */ k) => k.item).sort()).toEqual(Object.keys(VARIANTS).sort());
+    for (const k of res.summary.skips) {
+      expect(k.failed, k.item).toBeNull();
+      expect(k.speedup, k.item).toBeGreaterThan(0);
+      if (!/lod/.test(k.item)) expect(k.maxAbs, k.item).toBe(k.baselineMaxAbs);
+    }
+    for (const f of ['time-vs-error.svg', 'time-vs-lights.svg']) expect(fs.readFileSync(path.join(out, f), 'utf8')).toMatch(/^<svg[\s\S]*<\/svg>\s*$/);
+    expect(fs.readFileSync(path.join(out, 'latest.md'), 'utf8')).toMatch(/Skip what a scene[\s\S]*\| scene \| lights \|/);
+    fs.rmSync(out, { recursive: true, force: true });
+  }, 300_000);
+});
