@@ -71,7 +71,7 @@ function group(g, m) {
     if (g.scene !== 'plaza') continue;
     cases.push({ ...g, page: e, method: e, grid: null, skip: max !== undefined && g.lights > max ? `not run: three.js failed to link at ${max} lights (its uniforms hold every light)` : null });
   }
-  return { key: `${g.scene}/${g.lights}/${g.eps ?? 'scene'}/${g.width}x${g.height}`, ...g, cases, noReference: /** @type {string | null} */ (null) };
+  return { key: `${g.tag}/${g.scene}/${g.lights}/${g.eps ?? 'scene'}/${g.width}x${g.height}`, ...g, cases, noReference: /** @type {string | null} */ (null) };
 }
 
 const ENGINES = ['babylon', 'playcanvas', 'three'];

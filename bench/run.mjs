@@ -1,5 +1,5 @@
 #!/usr/bin/env node
-// `npm run bench` [-- --quick | --tiny] [--browser chromium|firefox] [--out DIR] [--lib REV]
+// `npm run bench` [-- --quick | --tiny] [--browser chromium|firefox] [--out DIR] [--lib REV] [--only TAG]
 // Builds the bench pages, drives one headless browser through the plan (plan.mjs): per group the
 // physically based reference first, then its methods interleaved frame by frame, a fresh browser
 // context per group. Prints progress, then a table; writes latest.json, latest.md and two SVG plots.
@@ -18,7 +18,7 @@ const epsName = (/** @type {number | null} */ e) => (e ? `1/${Math.round(1 / e)}
 
 /** @param {string[]} argv */
 function parseArgs(argv) {
-  const o = { mode: /** @type {'tiny' | 'quick' | 'full'} */ ('full'), browser: 'chromium', out: path.join(ROOT, 'bench/results'), lib: /** @type {string | null} */ (null) };
+  const o = { mode: /** @type {'tiny' | 'quick' | 'full'} */ ('full'), browser: 'chromium', out: path.join(ROOT, 'bench/results'), lib: /** @type {string | null} */ (null), only: /** @type {string | null} */ (null) };
   for (let i = 0; i < argv.length; i++) {
     const a = argv[i];
     if (a === '--quick') o.mode = 'quick';
@@ -27,7 +27,8 @@ function parseArgs(argv) {
     else if (a === '--browser') o.browser = argv[++i];
     else if (a === '--out') o.out = path.resolve(argv[++i]);
     else if (a === '--lib') o.lib = argv[++i];
-    else if (a === '--help' || a === '-h') { console.log('usage: node bench/run.mjs [--quick | --tiny] [--browser chromium|firefox] [--out DIR] [--lib REV]\n  --lib REV: measure the library (src, passes, glsl, scenes) of commit REV instead of the working tree'); process.exit(0); }
+    else if (a === '--only') o.only = argv[++i];
+    else if (a === '--help' || a === '-h') { console.log('usage: node bench/run.mjs [--quick | --tiny] [--browser chromium|firefox] [--out DIR] [--lib REV] [--only TAG]\n  --lib REV: measure the library (src, passes, glsl, scenes) of commit REV instead of the working tree\n  --only TAG: only the groups of that tag (lights, lowres, eps, grid, skip, hd, tiny)'); process.exit(0); }
     else throw new Error(`unknown argument ${a} (try --help)`);
   }
   return o;
@@ -50,6 +51,8 @@ function commit() {
 export async function runBench(o) {
   const t0 = Date.now(), started = commit(); // HEAD may move while a long run goes on
   const plan = makePlan(o.mode);
+  if (o.only) plan.groups = plan.groups.filter((/** @type {any} */ g) => g.tag === o.only);
+  if (!plan.groups.length) throw new Error(`--only ${o.only}: no group of the ${o.mode} plan has that tag`);
   Object.assign(ENGINE_VERSIONS, { babylon: `@babylonjs/core ${pkgVersion('@babylonjs/core')}`, playcanvas: `playcanvas ${pkgVersion('playcanvas')}`, three: `three ${pkgVersion('three')}` });
   let id = 0;
   for (const g of plan.groups) for (const c of g.cases) Object.assign(c, { id: id++, groupKey: g.key });
@@ -110,7 +113,7 @@ export async function runBench(o) {
   }
   const cases = plan.groups.flatMap((g) => g.cases).map((c) => makeRecord(c, c.skip ? { failed: c.skip } : results.get(c.id) || { failed: 'not run' }, { refNote: refNotes.get(c.groupKey) }));
   const result = {
-    command: `npm run bench${o.mode === 'full' ? '' : ` -- --${o.mode}`}${o.browser !== 'chromium' ? ` --browser ${o.browser}` : ''}`, mode: o.mode,
+    command: `npm run bench${o.mode === 'full' ? '' : ` -- --${o.mode}`}${o.browser !== 'chromium' ? ` --browser ${o.browser}` : ''}${o.only ? ` --only ${o.only}` : ''}`, mode: o.mode,
     browser: browserName, renderer: info?.renderer || 'unknown', userAgent: info?.userAgent || null,
     date: new Date(t0).toISOString(), commit: started.hash,
     library: snap ? `src, passes, glsl, scenes of commit ${snap.hash}` : `working tree${started.libraryDirty ? ' (with uncommitted changes)' : ''}`, durationS: Math.round((Date.now() - t0) / 1000), interleaving: 'frame by frame: every method of a group in its own context in one page, round-robin', protocol: plan.protocol,

@@ -16,15 +16,54 @@ struct ClSurface {
   float metallic;
 };
 
-// GGX + Lambert for unit light direction l and irradiance scale `atten` (falloff * spot).
-vec3 clBrdf(ClSurface s, vec3 l, vec3 radiance, float atten);
+// The per-surface terms of the BRDF (roughness, view angle, Fresnel base, diffuse colour),
+// computed once per fragment and shared by all of its lights.
+struct ClShading {
+  vec3 position;
+  vec3 normal;
+  vec3 viewDir;
+  float NdotV;
+  float a2;
+  float gvRoot; // sqrt(NdotV^2 (1 - a2) + a2), the view half of the Smith visibility
+  vec3 F0;
+  vec3 kd;      // (1 - metallic) albedo / pi
+};
 
-vec3 clShadeLight(ClSurface s, ClLight L) {
-  vec3 toL = L.position - s.position;
-  float d2 = dot(toL, toL);
-  float r2 = L.range * L.range;
-  if (!(d2 < r2)) return vec3(0.0);
-  float x = d2 / r2;
+ClShading clPrepare(ClSurface s) {
+  ClShading p;
+  p.position = s.position;
+  p.normal = s.normal;
+  p.viewDir = s.viewDir;
+  p.NdotV = max(dot(s.normal, s.viewDir), 1.0e-4);
+  float a = max(s.roughness * s.roughness, 1.0e-3);
+  p.a2 = a * a;
+  p.gvRoot = sqrt(p.NdotV * p.NdotV * (1.0 - p.a2) + p.a2);
+  p.F0 = mix(vec3(0.04), s.albedo, s.metallic);
+  p.kd = ((1.0 - s.metallic) / CL_PI) * s.albedo;
+  return p;
+}
+
+// GGX + Lambert for unit light direction l and irradiance scale `atten` (falloff * spot).
+vec3 clBrdfAt(ClShading p, vec3 l, vec3 radiance, float atten) {
+  float NdotL = dot(p.normal, l);
+  if (NdotL <= 0.0) return vec3(0.0);
+  vec3 h = normalize(l + p.viewDir);
+  // clamp to 1 as well: with the light at the eye (l == viewDir) rounding gives 1 + ulp.
+  float NdotH = clamp(dot(p.normal, h), 0.0, 1.0);
+  float VdotH = clamp(dot(p.viewDir, h), 0.0, 1.0);
+  float a2 = p.a2;
+  float dd = NdotH * NdotH * (a2 - 1.0) + 1.0;
+  float gv = NdotL * p.gvRoot;
+  float gl = p.NdotV * sqrt(NdotL * NdotL * (1.0 - a2) + a2);
+  float DV = (0.5 * a2) / (CL_PI * dd * dd * max(gv + gl, 1.0e-6)); // D * V in one division
+  float m = 1.0 - VdotH, m2 = m * m;
+  vec3 F = p.F0 + (1.0 - p.F0) * (m2 * m2 * m); // Schlick, (1 - VdotH)^5 without pow()
+  return ((1.0 - F) * p.kd + DV * F) * radiance * (atten * NdotL);
+}
+
+// Light L at a prepared surface, given toL = L.position - position and d2 = |toL|^2 < range^2.
+vec3 clShadeInRange(ClShading p, ClLight L, vec3 toL, float d2) {
+  float x = d2 / (L.range * L.range);
   float win = 1.0 - x * x;
   float atten = win * win / max(d2, CL_MIN_D2);
   vec3 l = toL * inversesqrt(max(d2, 1.0e-30));
@@ -36,8 +75,18 @@ vec3 clShadeLight(ClSurface s, ClLight L) {
     atten *= k * k;
   }
 #endif
-  return clBrdf(s, l, L.radiance, atten);
+  return clBrdfAt(p, l, L.radiance, atten);
 }
+
+vec3 clShadeLightAt(ClShading p, ClLight L) {
+  vec3 toL = L.position - p.position;
+  float d2 = dot(toL, toL);
+  if (!(d2 < L.range * L.range)) return vec3(0.0);
+  return clShadeInRange(p, L, toL, d2);
+}
+
+vec3 clShadeLight(ClSurface s, ClLight L) { return clShadeLightAt(clPrepare(s), L); }
+vec3 clBrdf(ClSurface s, vec3 l, vec3 radiance, float atten) { return clBrdfAt(clPrepare(s), l, radiance, atten); }
 
 // The physically based reference of the benchmark: the same light without the range window,
 // pure inverse-square falloff I / max(d^2, CL_MIN_D2) at any distance.
@@ -53,26 +102,4 @@ vec3 clShadeLightPhysical(ClSurface s, ClLight L) {
     atten *= k * k;
   }
   return clBrdf(s, l, L.radiance, atten);
-}
-
-vec3 clBrdf(ClSurface s, vec3 l, vec3 radiance, float atten) {
-  float NdotL = dot(s.normal, l);
-  if (NdotL <= 0.0) return vec3(0.0);
-  vec3 h = normalize(l + s.viewDir);
-  float NdotV = max(dot(s.normal, s.viewDir), 1.0e-4);
-  // clamp to 1 as well: with the light at the eye (l == viewDir) rounding gives 1 + ulp, and
-  // pow() of the negative base below is undefined: NaN on Mesa, finite on SwiftShader.
-  float NdotH = clamp(dot(s.normal, h), 0.0, 1.0);
-  float VdotH = clamp(dot(s.viewDir, h), 0.0, 1.0);
-  float a = max(s.roughness * s.roughness, 1.0e-3);
-  float a2 = a * a;
-  float dd = NdotH * NdotH * (a2 - 1.0) + 1.0;
-  float D = a2 / (CL_PI * dd * dd);
-  float gv = NdotL * sqrt(NdotV * NdotV * (1.0 - a2) + a2);
-  float gl = NdotV * sqrt(NdotL * NdotL * (1.0 - a2) + a2);
-  float V = 0.5 / max(gv + gl, 1.0e-6);
-  vec3 F0 = mix(vec3(0.04), s.albedo, s.metallic);
-  vec3 F = F0 + (1.0 - F0) * pow(1.0 - VdotH, 5.0);
-  vec3 diffuse = (1.0 - F) * (1.0 - s.metallic) * s.albedo / CL_PI;
-  return (diffuse + D * V * F) * radiance * (atten * NdotL);
 }
