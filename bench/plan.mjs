@@ -18,7 +18,11 @@ export const VARIANTS = {
   'lean shader': { lean: true },
   'lod 2 px': { lodPixels: 2 },
   'unchanged frames': { still: true },
+  'depth range + lean shader': { depthCulling: 'range', lean: true },
 };
+
+/** What an application shading only opaque surfaces would turn on: quoted beside the other engines too. */
+export const TUNED = 'depth range + lean shader';
 
 /**
  * Our grids, named. Tile sizes are for 320x180 and scale with the width (12 px here is 48 px at
@@ -88,14 +92,14 @@ export function makePlan(mode) {
   /** @type {any[]} */ const groups = [];
   if (mode === 'tiny') {
     const t = { scene: 'plaza', lights: 32, eps: 1 / 16, width: 128, height: 72, tag: 'tiny' };
-    groups.push(group(t, { grids: ['head'], cpu: true, brute: true, engines: ENGINES }));
+    groups.push(group(t, { grids: ['head'], variants: [TUNED], cpu: true, brute: true, engines: ENGINES }));
     groups.push(group({ ...t, scene: 'indoor', eps: null }, { grids: ['head'] }));
     groups.push(group({ ...t, scene: 'street', tag: 'skip' }, { variants: Object.keys(VARIANTS) }));
     return { mode, protocol: { warmup: 2, frames: 5, minFrames: 5, budgetMs: 300 }, groups, checkBuckets: true };
   }
   if (mode === 'quick') {
     // About 4 minutes on 2 idle cores; brute force at 4,096 lights is 6 frames of ~15 s.
-    for (const n of [1024, 4096]) groups.push(group({ scene: 'plaza', lights: n, eps: 1 / 16, ...R, tag: 'lights' }, { grids: n === 4096 ? ['head', 'rgba8'] : ['head'], cpu: true, brute: true, engines: ENGINES }));
+    for (const n of [1024, 4096]) groups.push(group({ scene: 'plaza', lights: n, eps: 1 / 16, ...R, tag: 'lights' }, { grids: n === 4096 ? ['head', 'rgba8'] : ['head'], variants: [TUNED], cpu: true, brute: true, engines: ENGINES }));
     groups.push(group({ scene: 'plaza', lights: 256, eps: 1 / 16, ...R, tag: 'lights' }, { engines: ['three'] }));
     groups.push(group({ scene: 'indoor', lights: 1024, eps: null, ...R, tag: 'lights' }, { cpu: true }));
     groups.push(group({ scene: 'plaza', lights: 1024, eps: 1 / 64, ...R, tag: 'eps' }, {}));
@@ -104,7 +108,7 @@ export function makePlan(mode) {
   }
   const counts = [256, 1024, 4096, 16384, 65536];
   for (const n of counts) {
-    const g = group({ scene: 'plaza', lights: n, eps: 1 / 16, ...R, tag: 'lights' }, { grids: n === 1024 ? ['head', 'rgba8', 't16s24'] : ['head', 'rgba8'], cpu: true, brute: n <= 4096, engines: ENGINES });
+    const g = group({ scene: 'plaza', lights: n, eps: 1 / 16, ...R, tag: 'lights' }, { grids: n === 1024 ? ['head', 'rgba8', 't16s24'] : ['head', 'rgba8'], variants: [TUNED], cpu: true, brute: n <= 4096, engines: ENGINES });
     groups.push(g);
   }
   // Brute force at 16,384 lights is ~80 s a frame at 320x180 here: measured at 160x90 instead, with ours beside it.
@@ -121,7 +125,7 @@ export function makePlan(mode) {
   groups.push(...skipGroups());
   groups.push(group({ scene: 'plaza', lights: 4096, eps: 1 / 16, ...R, tag: 'grid' }, { grids: ['t8', 't16', 't32', 's24', 's96', 'c32', 't16s24', 'lib'] }));
   // The headline light count at the canonical 1280x720 (no brute force: ~3 minutes a frame here).
-  const hd = group({ scene: 'plaza', lights: 4096, eps: 1 / 16, width: 1280, height: 720, tag: 'hd' }, { cpu: true, engines: ['babylon', 'playcanvas'] });
+  const hd = group({ scene: 'plaza', lights: 4096, eps: 1 / 16, width: 1280, height: 720, tag: 'hd' }, { variants: [TUNED], cpu: true, engines: ['babylon', 'playcanvas'] });
   hd.noReference = 'no reference image at 1280x720 (the physical reference takes ~8 min there); see the 320x180 rows for errors';
   groups.push(hd);
   return { mode, groups, checkBuckets: false, protocol: { warmup: 10, frames: 40, minFrames: 5, budgetMs: 8000 } };

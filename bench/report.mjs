@@ -3,6 +3,8 @@
 // light count, false negatives; and the Markdown/console tables that show them.
 
 const HEAD = (/** @type {any} */ c) => c.method === 'gpu-clustered' && c.grid?.name === 'head' && !c.variant;
+/** Ours as an application shading opaque surfaces would run it (plan.mjs TUNED). */
+const TUNED_CASE = (/** @type {any} */ c) => c.method === 'gpu-clustered' && c.variant?.name === 'depth range + lean shader';
 const ok = (/** @type {any} */ c) => c && !c.failed && c.msMedian != null;
 const f = (/** @type {number | null | undefined} */ v, d = 1) => (v == null || !Number.isFinite(v) ? '-' : v.toFixed(d));
 const ms = (/** @type {any} */ v) => (v == null ? '-' : v >= 1000 ? `${(v / 1000).toFixed(2)} s` : `${v.toFixed(0)} ms`);
@@ -17,14 +19,21 @@ export function summarize(r) {
     if (!ok(ours)) return null;
     /** @type {Record<string, number | null>} */ const vs = {};
     for (const c of cs) if (c !== ours && ok(c) && !(c.method === 'gpu-clustered')) vs[c.method] = c.msMedian / ours.msMedian;
-    return { group: g, scene: ours.scene, lights: ours.lights, eps: ours.eps, width: ours.width, height: ours.height, oursMs: ours.msMedian, slowerBy: vs };
+    const tuned = cs.find(TUNED_CASE);
+    /** @type {Record<string, number | null>} */ const vsTuned = {};
+    if (ok(tuned)) for (const c of cs) if (ok(c) && c.method !== 'gpu-clustered') vsTuned[c.method] = c.msMedian / tuned.msMedian;
+    return { group: g, tag: ours.tag, scene: ours.scene, lights: ours.lights, eps: ours.eps, width: ours.width, height: ours.height, oursMs: ours.msMedian, tunedMs: ok(tuned) ? tuned.msMedian : null, slowerBy: vs, slowerThanTunedBy: vsTuned };
   }).filter(Boolean);
-  const at = (/** @type {string} */ scene, /** @type {number} */ n, w = 320) => ratios.find((x) => x.scene === scene && x.lights === n && x.eps === 1 / 16 && x.width === w);
+  const at = (/** @type {string} */ scene, /** @type {number} */ n, w = 320) => ratios.find((x) => (x.tag === 'lights' || x.tag === 'tiny') && x.scene === scene && x.lights === n && x.eps === 1 / 16 && x.width === w);
   const key = at('plaza', 4096) || at('plaza', 32, 128);
   const engines = ['babylon', 'playcanvas', 'three'].map((e) => {
     const rs = ratios.filter((x) => x.scene === 'plaza' && x.slowerBy[e] != null);
     const fails = cases.filter((/** @type {any} */ c) => c.method === e && c.failed).map((/** @type {any} */ c) => ({ lights: c.lights, width: c.width, why: c.failed }));
-    return { engine: r.engines?.[e] || e, method: e, ratios: rs.map((x) => ({ lights: x.lights, width: x.width, height: x.height, ratio: x.slowerBy[e] })), met: rs.length ? rs.every((x) => x.slowerBy[e] > 1) : null, notRun: fails };
+    const tuned = rs.filter((x) => x.slowerThanTunedBy[e] != null);
+    return {
+      engine: r.engines?.[e] || e, method: e, ratios: rs.map((x) => ({ lights: x.lights, width: x.width, height: x.height, ratio: x.slowerBy[e], ratioTuned: x.slowerThanTunedBy[e] ?? null })),
+      met: rs.length ? rs.every((x) => x.slowerBy[e] > 1) : null, metTuned: tuned.length ? tuned.every((x) => /** @type {number} */ (x.slowerThanTunedBy[e]) > 1) : null, notRun: fails,
+    };
   });
   // Cut-off sweep on the head grid: light-cluster pairs and evaluated lights per halving of eps.
   const sweep = cases.filter((/** @type {any} */ c) => HEAD(c) && ok(c) && c.scene === 'plaza' && c.lights === (key?.lights === 32 ? 32 : 1024) && c.width === 320 && c.eps)
@@ -92,8 +101,9 @@ export function markdown(r) {
   L.push('| target | measured | met |', '|---|---|---|');
   if (t.bruteForce20x) L.push(`| ours >= 20x faster than brute force (${t.bruteForce20x.at}) | ${f(t.bruteForce20x.ratio)}x | ${t.bruteForce20x.met ? 'yes' : t.bruteForce20x.met === false ? '**no**' : 'not measured'} |`);
   for (const e of t.fasterThanEngines) {
-    const rs = e.ratios.map((/** @type {any} */ x) => `${x.lights}${x.width !== 320 ? ` at ${x.width}x${x.height}` : ''}: ${f(x.ratio, 2)}x`).join(', ');
-    L.push(`| ours faster than ${e.engine} (its time / ours, per light count) | ${rs || 'not measured'}${e.notRun.length ? `; not run at ${e.notRun.map((/** @type {any} */ x) => x.lights).join(', ')}` : ''} | ${e.met ? 'yes' : e.met === false ? '**no**' : '-'} |`);
+    const rs = e.ratios.map((/** @type {any} */ x) => `${x.lights}${x.width !== 320 ? ` at ${x.width}x${x.height}` : ''}: ${f(x.ratio, 2)}x${x.ratioTuned != null ? ` (${f(x.ratioTuned, 2)}x)` : ''}`).join(', ');
+    const met = (/** @type {boolean | null} */ m) => (m ? 'yes' : m === false ? '**no**' : '-');
+    L.push(`| ours faster than ${e.engine} (its time / ours per light count; in brackets / ours with depthCulling 'range' + the lean shader variant) | ${rs || 'not measured'}${e.notRun.length ? `; not run at ${e.notRun.map((/** @type {any} */ x) => x.lights).join(', ')}` : ''} | ${met(e.met)}${e.metTuned != null ? ` (${met(e.metTuned)})` : ''} |`);
   }
   L.push(`| CPU ms per frame flat in light count (ours, unchanged lights) | ${t.cpuFlat.perLights.map((/** @type {any} */ x) => `${x.lights}: ${f(x.cpuMsPerFrame)}`).join(', ')} ms; max/min ${f(t.cpuFlat.maxOverMin, 2)} | ${t.cpuFlat.maxOverMin == null ? '-' : t.cpuFlat.maxOverMin < 2 ? 'yes' : '**no**'} |`);
   L.push(`| zero false negatives | ${t.zeroFalseNegatives.falseNegatives} in ${t.zeroFalseNegatives.cases} cases | ${t.zeroFalseNegatives.met ? 'yes' : '**no**'} |`, '');
@@ -137,7 +147,7 @@ export function consoleTable(r) {
   const t = r.summary.targets;
   const lines = [line(head), ...rows.map(line), ''];
   if (t.bruteForce20x) lines.push(`ours vs brute force (${t.bruteForce20x.at}): ${f(t.bruteForce20x.ratio)}x (target 20x: ${t.bruteForce20x.met ? 'met' : 'NOT met'})`);
-  for (const e of t.fasterThanEngines) lines.push(`${e.engine} / ours: ${e.ratios.map((/** @type {any} */ x) => `${x.lights}: ${f(x.ratio, 2)}x`).join(', ') || 'not measured'}`);
+  for (const e of t.fasterThanEngines) lines.push(`${e.engine} / ours: ${e.ratios.map((/** @type {any} */ x) => `${x.lights}: ${f(x.ratio, 2)}x${x.ratioTuned != null ? ` (tuned ${f(x.ratioTuned, 2)}x)` : ''}`).join(', ') || 'not measured'}`);
   lines.push(`false negatives: ${t.zeroFalseNegatives.falseNegatives} in ${t.zeroFalseNegatives.cases} cases; pairs per halving of eps: ${f(r.summary.epsSweep.pairs.geometricMean, 2)}x (predicted 2.83x)`);
   return lines.join('\n');
 }
@@ -151,13 +161,14 @@ function headline(r) {
   const cs = r.cases.filter((/** @type {any} */ c) => c.scene === 'plaza' && c.tag === 'lights' && c.width === 320 && c.eps === 1 / 16);
   const counts = [...new Set(cs.map((/** @type {any} */ c) => c.lights))].sort((a, b) => a - b);
   if (!counts.length) return [];
-  const rows = [...new Map(cs.map((/** @type {any} */ c) => [c.method === 'gpu-clustered' ? `${c.method} ${c.grid.name}` : c.method, c])).entries()];
+  const rowName = (/** @type {any} */ c) => (c.variant ? `gpu-clustered + ${c.variant.name}` : c.method === 'gpu-clustered' ? `${c.method} ${c.grid.name}` : c.method);
+  const rows = [...new Map(cs.map((/** @type {any} */ c) => [rowName(c), c])).entries()];
   const ours = (/** @type {number} */ n) => cs.find((/** @type {any} */ c) => HEAD(c) && c.lights === n);
   const L = [`Plaza, 320x180, eps 1/16 (range 4 m): median ms per frame, and in brackets that time over ours (gpu-clustered ${cs.find(HEAD)?.grid ? `${cs.find(HEAD).grid.tileSize} px tiles, ${cs.find(HEAD).grid.slices} slices` : ''}) measured beside it.`, ''];
   L.push(`| method | ${counts.join(' | ')} |`, `|---|${counts.map(() => '---').join('|')}|`);
   for (const [name, any] of rows) {
     const cells = counts.map((n) => {
-      const c = cs.find((/** @type {any} */ x) => x.lights === n && (x.method === 'gpu-clustered' ? `${x.method} ${x.grid.name}` : x.method) === name);
+      const c = cs.find((/** @type {any} */ x) => x.lights === n && rowName(x) === name);
       if (!c) return '-';
       if (c.failed) return /not run|not supported|link/.test(c.failed) ? (/link/.test(c.failed) ? 'fails to link' : 'not supported') : 'failed';
       const o = ours(n), ratio = o && ok(o) && c !== o ? ` (${f(c.msMedian / o.msMedian, 2)}x)` : '';
