@@ -22,23 +22,27 @@ void main() {
 }
 `;
 
-/** @param {string} chunk */
-export function forwardFragment(chunk) {
-  return `#version 300 es
-precision highp float;
-${chunk}
-in vec3 vPos;
+/** The surface a scene fragment shader shades: interpolated position and normal, eye, material. */
+export const SURFACE_INPUTS = `in vec3 vPos;
 in vec3 vNormal;
 uniform vec3 uEye;
 uniform vec3 uAlbedo;
 uniform float uRoughness;
 uniform float uMetallic;
+#define SCENE_SURFACE ClSurface(vPos, normalize(vNormal), normalize(uEye - vPos), uAlbedo, uRoughness, uMetallic)`;
+
+/** @param {string} chunk */
+export function forwardFragment(chunk) {
+  return `#version 300 es
+precision highp float;
+${chunk}
+${SURFACE_INPUTS}
 uniform float uExposure;
 uniform int uMode;
 uniform float uAlpha;
 out vec4 outColor;
 void main() {
-  ClSurface s = ClSurface(vPos, normalize(vNormal), normalize(uEye - vPos), uAlbedo, uRoughness, uMetallic);
+  ClSurface s = SCENE_SURFACE;
   vec3 c = uMode == 1 ? clShadeAll(s) : clShade(s);
   outColor = vec4(c * uExposure, uAlpha);
 }

@@ -5,19 +5,14 @@
 // with a stencil that admits the first fragment per pixel, i.e. the one a single LESS pass keeps.
 
 import * as twgl from 'twgl.js';
-import { DEPTH_FRAG, SCENE_VERT } from '../../scenes/renderer.js';
+import { DEPTH_FRAG, SCENE_VERT, SURFACE_INPUTS } from '../../scenes/renderer.js';
 import { buildBuckets, uploadBuckets } from './buckets.js';
 
 /** @param {string} chunk */
 const probeFrag = (chunk) => `#version 300 es
 precision highp float;
 ${chunk}
-in vec3 vPos;
-in vec3 vNormal;
-uniform vec3 uEye;
-uniform vec3 uAlbedo;
-uniform float uRoughness;
-uniform float uMetallic;
+${SURFACE_INPUTS}
 uniform int uKind;   // 0: physical reference, 1: culling counts (bucketed), 2: reaching lights by a loop over all
 uniform int uFirst;  // this batch: lights uFirst .. uLast-1 (kinds 0 and 2)
 uniform int uLast;
@@ -44,7 +39,7 @@ bool clReaches(vec3 p, int i) {
 }
 
 void main() {
-  ClSurface s = ClSurface(vPos, normalize(vNormal), normalize(uEye - vPos), uAlbedo, uRoughness, uMetallic);
+  ClSurface s = SCENE_SURFACE;
   float first = uFirst == 0 ? 1.0 : 0.0; // alpha counts fragments once, in the first batch
   if (uKind == 0) {
     vec3 sum = vec3(0.0);
