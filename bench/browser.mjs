@@ -18,7 +18,11 @@ export async function launch(name) {
     // Firefox creates no WebGL context without an X display (browsers/README.md).
     const { ensureDisplay } = await import('../test/engines/drivers/xvfb.mjs');
     display = await ensureDisplay();
-    browser = await firefox.launch({ channel: /** @type {any} */ ('moz-firefox'), executablePath: process.env.FIREFOX_PATH || '/usr/bin/firefox-esr', headless: true });
+    browser = await firefox.launch({
+      channel: /** @type {any} */ ('moz-firefox'), executablePath: process.env.FIREFOX_PATH || '/usr/bin/firefox-esr', headless: true,
+      firefoxUserPrefs: { 'webgl.sanitize-unmasked-renderer': false }, // the real renderer string for the record
+      env: { ...process.env, HOME: process.env.HOME || '/root', DISPLAY: display.display },
+    });
   } else throw new Error(`--browser ${name}: must be chromium or firefox`);
   return {
     name, version: browser.version(),

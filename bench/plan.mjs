@@ -17,6 +17,7 @@ export const VARIANTS = {
   'occupancy off': { occupancy: false },
   'lean shader': { lean: true },
   'lod 2 px': { lodPixels: 2 },
+  'lod 4 px': { lodPixels: 4 },
   'unchanged frames': { still: true },
   'depth range + lean shader': { depthCulling: 'range', lean: true },
 };
@@ -82,7 +83,11 @@ const ENGINES = ['babylon', 'playcanvas', 'three'];
 const R = { width: 320, height: 180 };
 const halvings = (/** @type {number} */ k) => Array.from({ length: k }, (_, i) => 1 / 16 / 2 ** i);
 /** Issue 7's rows: the canonical plaza view and a deep street view (most depth to cull), 4,096 lights. */
-const skipGroups = () => ['plaza', 'street'].map((scene) => group({ scene, lights: 4096, eps: 1 / 16, ...R, tag: 'skip' }, { variants: Object.keys(VARIANTS) }));
+/** Light LOD matters where lights are small on screen: 16,384 plaza lights of range 1 m (eps 1), 2-8 px wide from here. */
+const skipGroups = () => [
+  ...['plaza', 'street'].map((scene) => group({ scene, lights: 4096, eps: 1 / 16, ...R, tag: 'skip' }, { variants: Object.keys(VARIANTS) })),
+  group({ scene: 'plaza', lights: 16384, eps: 1, ...R, tag: 'skip' }, { variants: ['lod 2 px', 'lod 4 px'] }),
+];
 
 /**
  * The run plan.

@@ -48,7 +48,8 @@ export function summarize(r) {
   const cpu = cases.filter((/** @type {any} */ c) => HEAD(c) && ok(c) && c.tag === 'lights' && c.scene === 'plaza').sort((/** @type {any} */ a, /** @type {any} */ b) => a.lights - b.lights)
     .map((/** @type {any} */ c) => ({ lights: c.lights, cpuMsPerFrame: c.cpuMsPerFrame }));
   const cpuVals = cpu.map((x) => x.cpuMsPerFrame);
-  const withCulling = cases.filter((/** @type {any} */ c) => c.culling);
+  // Light LOD skips lights on purpose (opt-in): its misses are its error, reported in its rows, not culling misses.
+  const withCulling = cases.filter((/** @type {any} */ c) => c.culling && !c.variant?.lodPixels);
   const fn = withCulling.reduce((s, /** @type {any} */ c) => s + c.culling.falseNegatives, 0);
   return {
     ratios,
@@ -74,7 +75,7 @@ function skipRows(cases) {
     const base = cases.find((b) => b.group === c.group && HEAD(b));
     const both = ok(c) && ok(base);
     return {
-      scene: c.scene, lights: c.lights, width: c.width, height: c.height, item: c.variant.name, msMedian: c.msMedian, baselineMs: base?.msMedian ?? null,
+      scene: c.scene, lights: c.lights, eps: c.eps, width: c.width, height: c.height, item: c.variant.name, msMedian: c.msMedian, baselineMs: base?.msMedian ?? null,
       speedup: both ? base.msMedian / c.msMedian : null,
       maxAbs: c.error?.maxAbs ?? null, baselineMaxAbs: base?.error?.maxAbs ?? null, fracOver1: c.error?.fracPixelsOver1 ?? null, baselineFracOver1: base?.error?.fracPixelsOver1 ?? null,
       evaluated: c.culling?.evaluatedPerFragment?.mean ?? null, baselineEvaluated: base?.culling?.evaluatedPerFragment?.mean ?? null,
@@ -97,6 +98,7 @@ export function label(c) {
 export function markdown(r) {
   const s = r.summary, t = s.targets, L = [];
   L.push(`Made by \`${r.command}\` on ${r.date.slice(0, 10)} at commit \`${r.commit.slice(0, 12)}\` (library: ${r.library || 'working tree'}), ${r.browser}, renderer **${r.renderer}** (software), ${r.machine}, in ${(r.durationS / 60).toFixed(1)} min.`);
+  for (const m of r.merged || []) L.push(`Groups ${m.groups.map((/** @type {string} */ g) => `\`${g}\``).join(', ')} re-measured by \`${m.command} --merge\` on ${m.date.slice(0, 10)} at commit \`${m.commit.slice(0, 12)}\` (${m.browser}, ${(m.durationS / 60).toFixed(1)} min).`);
   L.push(`Every number below is a median of timed frames (each ended by a 1-pixel readPixels) at the resolution in its row; the methods of one scene, light count, cut-off and size ran in one page, each in its own WebGL context, interleaved frame by frame (A B C A B C ...). Software rendering makes absolute times meaningless: read the ratios.`, '');
   L.push('| target | measured | met |', '|---|---|---|');
   if (t.bruteForce20x) L.push(`| ours >= 20x faster than brute force (${t.bruteForce20x.at}) | ${f(t.bruteForce20x.ratio)}x | ${t.bruteForce20x.met ? 'yes' : t.bruteForce20x.met === false ? '**no**' : 'not measured'} |`);
@@ -116,12 +118,13 @@ export function markdown(r) {
     L.push('');
   }
   if (s.skips?.length) {
-    L.push('Skip what a scene doesn\'t need (4,096 lights, 320x180, eps 1/16): each item beside the same configuration without it, in one page, interleaved. Speed-up = frame time without / with (> 1 saves time). Error = max abs against the physical reference, and the share of pixels off by more than 1/255; "same" = identical to without.', '');
-    L.push('| scene | item | ms without | ms with | speed-up | max abs err (without -> with) | >1/255 | evaluated / fragment (without -> with) | FN |', '|---|---|---|---|---|---|---|---|---|');
+    L.push('Skip what a scene doesn\'t need (320x180): each item beside the same configuration without it, in one page, interleaved. Speed-up = frame time without / with (> 1 saves time). Error = max abs against the physical reference, and the share of pixels off by more than 1/255; "same" = identical to without.', '');
+    L.push('| scene | lights | eps | item | ms without | ms with | speed-up | max abs err (without -> with) | >1/255 | evaluated / fragment (without -> with) | FN |', '|---|---|---|---|---|---|---|---|---|---|---|');
     for (const k of s.skips) {
-      if (k.failed) { L.push(`| ${k.scene} | ${k.item} | failed: ${String(k.failed).replace(/\|/g, '/').slice(0, 100)} | | | | | | |`); continue; }
+      const at = `${k.scene} | ${k.lights} | ${epsName(k.eps)}`;
+      if (k.failed) { L.push(`| ${at} | ${k.item} | failed: ${String(k.failed).replace(/\|/g, '/').slice(0, 100)} | | | | | | |`); continue; }
       const same = k.maxAbs === k.baselineMaxAbs && k.fracOver1 === k.baselineFracOver1;
-      L.push(`| ${k.scene} | ${k.item} | ${ms(k.baselineMs)} | ${ms(k.msMedian)} | **${f(k.speedup, 2)}x** | ${same ? `same (${f(k.maxAbs, 4)})` : `${f(k.baselineMaxAbs, 4)} -> ${f(k.maxAbs, 4)}`} | ${same ? 'same' : `${f(100 * k.baselineFracOver1, 2)} -> ${f(100 * k.fracOver1, 2)} %`} | ${f(k.baselineEvaluated)} -> ${f(k.evaluated)} | ${k.falseNegatives ?? '-'} |`);
+      L.push(`| ${at} | ${k.item} | ${ms(k.baselineMs)} | ${ms(k.msMedian)} | **${f(k.speedup, 2)}x** | ${same ? `same (${f(k.maxAbs, 4)})` : `${f(k.baselineMaxAbs, 4)} -> ${f(k.maxAbs, 4)}`} | ${same ? 'same' : `${f(100 * k.baselineFracOver1, 2)} -> ${f(100 * k.fracOver1, 2)} %`} | ${f(k.baselineEvaluated)} -> ${f(k.evaluated)} | ${k.falseNegatives ?? '-'}${k.falseNegatives && /lod/.test(k.item) ? ' (skipped by LOD, by design)' : ''} |`);
     }
     L.push('');
   }

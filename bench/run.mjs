@@ -1,5 +1,5 @@
 #!/usr/bin/env node
-// `npm run bench` [-- --quick | --tiny] [--browser chromium|firefox] [--out DIR] [--lib REV] [--only TAG]
+// `npm run bench` [-- --quick | --tiny] [--browser chromium|firefox] [--out DIR] [--lib REV] [--only TAG] [--merge]
 // Builds the bench pages, drives one headless browser through the plan (plan.mjs): per group the
 // physically based reference first, then its methods interleaved frame by frame, a fresh browser
 // context per group. Prints progress, then a table; writes latest.json, latest.md and two SVG plots.
@@ -18,7 +18,7 @@ const epsName = (/** @type {number | null} */ e) => (e ? `1/${Math.round(1 / e)}
 
 /** @param {string[]} argv */
 function parseArgs(argv) {
-  const o = { mode: /** @type {'tiny' | 'quick' | 'full'} */ ('full'), browser: 'chromium', out: path.join(ROOT, 'bench/results'), lib: /** @type {string | null} */ (null), only: /** @type {string | null} */ (null) };
+  const o = { mode: /** @type {'tiny' | 'quick' | 'full'} */ ('full'), browser: 'chromium', out: path.join(ROOT, 'bench/results'), lib: /** @type {string | null} */ (null), only: /** @type {string | null} */ (null), merge: false };
   for (let i = 0; i < argv.length; i++) {
     const a = argv[i];
     if (a === '--quick') o.mode = 'quick';
@@ -28,7 +28,8 @@ function parseArgs(argv) {
     else if (a === '--out') o.out = path.resolve(argv[++i]);
     else if (a === '--lib') o.lib = argv[++i];
     else if (a === '--only') o.only = argv[++i];
-    else if (a === '--help' || a === '-h') { console.log('usage: node bench/run.mjs [--quick | --tiny] [--browser chromium|firefox] [--out DIR] [--lib REV] [--only TAG]\n  --lib REV: measure the library (src, passes, glsl, scenes) of commit REV instead of the working tree\n  --only TAG: only the groups of that tag (lights, lowres, eps, grid, skip, hd, tiny)'); process.exit(0); }
+    else if (a === '--merge') o.merge = true;
+    else if (a === '--help' || a === '-h') { console.log('usage: node bench/run.mjs [--quick | --tiny] [--browser chromium|firefox] [--out DIR] [--lib REV] [--only TAG] [--merge]\n  --lib REV: measure the library (src, passes, glsl, scenes) of commit REV instead of the working tree\n  --only TAG: only the groups of that tag (lights, lowres, eps, grid, skip, hd, tiny)\n  --merge: put this run\'s groups into the existing latest.json of --out (replacing groups of the same key), recorded under merged[]'); process.exit(0); }
     else throw new Error(`unknown argument ${a} (try --help)`);
   }
   return o;
@@ -120,6 +121,7 @@ export async function runBench(o) {
     engines: { ...ENGINE_VERSIONS }, machine: `${(await import('node:os')).cpus().length} cores, no GPU (software WebGL)`,
     cases,
   };
+  if (o.merge) mergeInto(result, path.join(o.out, 'latest.json'));
   /** @type {any} */ (result).summary = summarize(result);
   const problems = validateResults(result);
   if (problems.length) console.log(`bench: schema problems: ${problems.slice(0, 10).join('; ')}`);
@@ -131,6 +133,24 @@ export async function runBench(o) {
   console.log(consoleTable(result));
   console.log(`bench: ${cases.length} cases in ${clock(result.durationS)}; wrote ${path.relative(process.cwd(), o.out) || '.'}/latest.{json,md}, time-vs-error.svg, time-vs-lights.svg`);
   return result;
+}
+
+/**
+ * --merge: the earlier run's cases, minus the groups this run measured again, plus this run's;
+ * the earlier run's top-level facts stay, and merged[] says which groups came from which run.
+ * Ratios are only ever taken within a group, so groups of two runs may sit in one file.
+ * @param {any} result this run @param {string} file the earlier latest.json
+ */
+function mergeInto(result, file) {
+  if (!fs.existsSync(file)) throw new Error(`--merge: no ${file} to merge into`);
+  const old = JSON.parse(fs.readFileSync(file, 'utf8'));
+  const mine = new Set(result.cases.map((/** @type {any} */ c) => c.group));
+  const own = { command: result.command, date: result.date, commit: result.commit, library: result.library, browser: result.browser, durationS: result.durationS, groups: [...mine] };
+  const cases = [...old.cases.filter((/** @type {any} */ c) => !mine.has(c.group)), ...result.cases].map((c, id) => ({ ...c, id }));
+  const keep = { ...old, merged: [...(old.merged || []), own], cases };
+  for (const k of Object.keys(result)) delete result[k];
+  Object.assign(result, keep);
+  delete result.summary;
 }
 
 if (import.meta.url === `file://${process.argv[1]}`) {
