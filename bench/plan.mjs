@@ -18,9 +18,13 @@ export const VARIANTS = {
   'lean shader': { lean: true },
   'lod 2 px': { lodPixels: 2 },
   'lod 4 px': { lodPixels: 4 },
+  'lod 8 px': { lodPixels: 8 },
   'unchanged frames': { still: true },
   'depth range + lean shader': { depthCulling: 'range', lean: true },
 };
+
+/** The items measured on the plaza and street views (8 px LOD only where lights are small). */
+export const SKIP_ITEMS = Object.keys(VARIANTS).filter((k) => k !== 'lod 8 px');
 
 /** What an application shading only opaque surfaces would turn on: quoted beside the other engines too. */
 export const TUNED = 'depth range + lean shader';
@@ -85,8 +89,8 @@ const halvings = (/** @type {number} */ k) => Array.from({ length: k }, (_, i) =
 /** Issue 7's rows: the canonical plaza view and a deep street view (most depth to cull), 4,096 lights. */
 /** Light LOD matters where lights are small on screen: 16,384 plaza lights of range 1 m (eps 1), 2-8 px wide from here. */
 const skipGroups = () => [
-  ...['plaza', 'street'].map((scene) => group({ scene, lights: 4096, eps: 1 / 16, ...R, tag: 'skip' }, { variants: Object.keys(VARIANTS) })),
-  group({ scene: 'plaza', lights: 16384, eps: 1, ...R, tag: 'skip' }, { variants: ['lod 2 px', 'lod 4 px'] }),
+  ...['plaza', 'street'].map((scene) => group({ scene, lights: 4096, eps: 1 / 16, ...R, tag: 'skip' }, { variants: SKIP_ITEMS })),
+  group({ scene: 'plaza', lights: 16384, eps: 1, ...R, tag: 'skip' }, { variants: ['lod 2 px', 'lod 4 px', 'lod 8 px'] }),
 ];
 
 /**
@@ -99,7 +103,7 @@ export function makePlan(mode) {
     const t = { scene: 'plaza', lights: 32, eps: 1 / 16, width: 128, height: 72, tag: 'tiny' };
     groups.push(group(t, { grids: ['head'], variants: [TUNED], cpu: true, brute: true, engines: ENGINES }));
     groups.push(group({ ...t, scene: 'indoor', eps: null }, { grids: ['head'] }));
-    groups.push(group({ ...t, scene: 'street', tag: 'skip' }, { variants: Object.keys(VARIANTS) }));
+    groups.push(group({ ...t, scene: 'street', tag: 'skip' }, { variants: SKIP_ITEMS }));
     return { mode, protocol: { warmup: 2, frames: 5, minFrames: 5, budgetMs: 300 }, groups, checkBuckets: true };
   }
   if (mode === 'quick') {

@@ -42,6 +42,7 @@ export function makeRecord(c, r, g) {
     error, errorNote,
     culling: cul ? { evaluatedPerFragment: cul.evaluatedPerFragment, reachingPerFragment: cul.reachingPerFragment, falsePositiveRatio: cul.falsePositiveRatio, falseNegatives: cul.falseNegatives, fragments: cul.fragments, bucketCheck: cul.bucketCheck } : null,
     cullingNote: cul ? (c.method === 'brute-force' ? 'brute force evaluates every light at every fragment' : null) : engine ? 'not measurable from outside the engine (no access to its per-fragment lists)' : 'not measured',
+    lodChange: ok ? r.lodChange ?? null : null,
     clusterStats: ok ? r.clusterStats ?? null : null, memoryBytes: ok ? r.memory ?? null : null,
     failed: r.failed || null, glError: r.glError ?? null,
     consoleErrors: [...new Set(r.consoleErrors || [])].slice(0, 5),

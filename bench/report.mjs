@@ -79,7 +79,7 @@ function skipRows(cases) {
       speedup: both ? base.msMedian / c.msMedian : null,
       maxAbs: c.error?.maxAbs ?? null, baselineMaxAbs: base?.error?.maxAbs ?? null, fracOver1: c.error?.fracPixelsOver1 ?? null, baselineFracOver1: base?.error?.fracPixelsOver1 ?? null,
       evaluated: c.culling?.evaluatedPerFragment?.mean ?? null, baselineEvaluated: base?.culling?.evaluatedPerFragment?.mean ?? null,
-      falseNegatives: c.culling?.falseNegatives ?? null, failed: c.failed || base?.failed || null,
+      falseNegatives: c.culling?.falseNegatives ?? null, lodChange: c.lodChange ?? null, failed: c.failed || base?.failed || null,
     };
   });
 }
@@ -124,7 +124,7 @@ export function markdown(r) {
       const at = `${k.scene} | ${k.lights} | ${epsName(k.eps)}`;
       if (k.failed) { L.push(`| ${at} | ${k.item} | failed: ${String(k.failed).replace(/\|/g, '/').slice(0, 100)} | | | | | | |`); continue; }
       const same = k.maxAbs === k.baselineMaxAbs && k.fracOver1 === k.baselineFracOver1;
-      L.push(`| ${at} | ${k.item} | ${ms(k.baselineMs)} | ${ms(k.msMedian)} | **${f(k.speedup, 2)}x** | ${same ? `same (${f(k.maxAbs, 4)})` : `${f(k.baselineMaxAbs, 4)} -> ${f(k.maxAbs, 4)}`} | ${same ? 'same' : `${f(100 * k.baselineFracOver1, 2)} -> ${f(100 * k.fracOver1, 2)} %`} | ${f(k.baselineEvaluated)} -> ${f(k.evaluated)} | ${k.falseNegatives ?? '-'}${k.falseNegatives && /lod/.test(k.item) ? ' (skipped by LOD, by design)' : ''} |`);
+      L.push(`| ${at} | ${k.item} | ${ms(k.baselineMs)} | ${ms(k.msMedian)} | **${f(k.speedup, 2)}x** | ${same ? `same (${f(k.maxAbs, 4)})` : `${f(k.baselineMaxAbs, 4)} -> ${f(k.maxAbs, 4)}`} | ${same ? 'same' : `${f(100 * k.baselineFracOver1, 2)} -> ${f(100 * k.fracOver1, 2)} %`} | ${f(k.baselineEvaluated)} -> ${f(k.evaluated)} | ${k.falseNegatives ?? '-'}${k.lodChange ? ` light-fragment pairs skipped by LOD (by design); against LOD off: max ${f(k.lodChange.maxAbs, 4)}, ${f(100 * k.lodChange.fracPixelsOver1, 2)} % of pixels over 1/255` : ''} |`);
     }
     L.push('');
   }

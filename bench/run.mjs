@@ -121,6 +121,7 @@ export async function runBench(o) {
     engines: { ...ENGINE_VERSIONS }, machine: `${(await import('node:os')).cpus().length} cores, no GPU (software WebGL)`,
     cases,
   };
+  const measured = { cases: cases.length, durationS: result.durationS };
   if (o.merge) mergeInto(result, path.join(o.out, 'latest.json'));
   /** @type {any} */ (result).summary = summarize(result);
   const problems = validateResults(result);
@@ -131,7 +132,7 @@ export async function runBench(o) {
   fs.writeFileSync(path.join(o.out, 'time-vs-error.svg'), timeVsError(result));
   fs.writeFileSync(path.join(o.out, 'time-vs-lights.svg'), timeVsLights(result));
   console.log(consoleTable(result));
-  console.log(`bench: ${cases.length} cases in ${clock(result.durationS)}; wrote ${path.relative(process.cwd(), o.out) || '.'}/latest.{json,md}, time-vs-error.svg, time-vs-lights.svg`);
+  console.log(`bench: ${measured.cases} cases in ${clock(measured.durationS)}${o.merge ? ` (merged: ${result.cases.length} cases in the file)` : ''}; wrote ${path.relative(process.cwd(), o.out) || '.'}/latest.{json,md}, time-vs-error.svg, time-vs-lights.svg`);
   return result;
 }
 

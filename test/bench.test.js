@@ -8,7 +8,7 @@ import os from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { describe, expect, it } from 'vitest';
-import { VARIANTS } from '../bench/plan.mjs';
+import { SKIP_ITEMS } from '../bench/plan.mjs';
 import { validateResults } from '../bench/record.mjs';
 
 const ROOT = fileURLToPath(new URL('..', import.meta.url));
@@ -38,7 +38,7 @@ describe('bench (tiny run, Chromium)', () => {
     const ours = res.cases.filter((/** @type {any} */ c) => c.scene === 'plaza' && ['gpu-clustered', 'cpu-clustered', 'brute-force'].includes(c.method));
     expect(new Set(ours.map((/** @type {any} */ c) => c.error.maxAbs)).size).toBe(1);
     // Issue 7's rows: every item of the plan beside its baseline, exact items with the baseline's error.
-    expect(res.summary.skips.map((/** @type {any} */ k) => k.item).sort()).toEqual(Object.keys(VARIANTS).sort());
+    expect(res.summary.skips.map((/** @type {any} */ k) => k.item).sort()).toEqual([...SKIP_ITEMS].sort());
     for (const k of res.summary.skips) {
       expect(k.failed, k.item).toBeNull();
       expect(k.speedup, k.item).toBeGreaterThan(0);

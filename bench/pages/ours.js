@@ -138,7 +138,17 @@ export async function createOurs(cfg) {
           res.culling = { ...c, evaluatedPerFragment: { mean: n, p99: n, max: n }, falsePositiveRatio: c.reachingPerFragment.mean ? n / c.reachingPerFragment.mean : null, falseNegatives: 0 };
         }
       }
-      if (want.image && ref) res.error = imageError(methodImage(gl, renderer, frame, cfg.width, cfg.height), ref);
+      const own = want.image ? methodImage(gl, renderer, frame, cfg.width, cfg.height) : null;
+      if (own && ref) res.error = imageError(own, ref);
+      if (own && v.lodPixels) {
+        // What LOD alone changes: this image against the same frame with LOD off (the error
+        // against the physical reference is dominated by the cut-off and hides it).
+        cl.setLodPixels(0);
+        update(camera, cam.viewProj);
+        res.lodChange = imageError(own, methodImage(gl, renderer, frame, cfg.width, cfg.height));
+        res.lodSkipped = res.culling?.falseNegatives ?? null;
+        cl.setLodPixels(v.lodPixels);
+      }
       probes.dispose();
       res.glError = gl.getError();
       return res;
