@@ -10,7 +10,7 @@ import { chromiumArgs } from '../test/engines/drivers/chromiumArgs.js';
  * @returns {Promise<{name: string, version: string, runGroup: (url: string, group: any, timeoutMs: number, onLog: (s: string) => void) => Promise<any>, close: () => Promise<void>}>}
  */
 export async function launch(name) {
-  /** @type {{stop: () => Promise<void>} | null} */ let display = null;
+  /** @type {{display: string, stop: () => Promise<void>} | null} */ let display = null;
   /** @type {import('playwright-core').Browser} */ let browser;
   if (name === 'chromium') {
     browser = await chromium.launch({ executablePath: process.env.CHROMIUM_PATH || '/usr/bin/chromium', args: chromiumArgs, headless: true });
