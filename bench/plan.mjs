@@ -54,6 +54,12 @@ export const GRIDS = {
  * report their own limits (the page says why a count is not supported).
  */
 const SKIP = { three: 1024 };
+/**
+ * In Firefox (Mesa llvmpipe) three.js's 1,024-light program does not fail: its compilation ran
+ * for over 6 minutes without finishing (measured once), so Firefox runs three.js at 256 only.
+ */
+const SKIP_FIREFOX = { three: 256 };
+/** @type {Record<string, number>} */ let skipAbove = SKIP;
 
 /**
  * @param {string} grid @param {string} scene @param {number} width
@@ -76,9 +82,10 @@ function group(g, m) {
   if (m.cpu) cases.push({ ...g, page: 'ours', method: 'cpu-clustered', grid: gridOf('head', g.scene, g.width) });
   if (m.brute) cases.push({ ...g, page: 'ours', method: 'brute-force', grid: gridOf('head', g.scene, g.width) });
   for (const e of m.engines || []) {
-    const max = SKIP[/** @type {'three'} */ (e)];
+    const max = skipAbove[e];
     if (g.scene !== 'plaza') continue;
-    cases.push({ ...g, page: e, method: e, grid: null, skip: max !== undefined && g.lights > max ? `not run: three.js failed to link at ${max} lights (its uniforms hold every light)` : null });
+    const why = skipAbove === SKIP ? `three.js failed to link at ${max} lights (its uniforms hold every light)` : 'in Firefox three.js\'s 1,024-light program compiled for over 6 minutes without finishing';
+    cases.push({ ...g, page: e, method: e, grid: null, skip: max !== undefined && g.lights > max ? `not run: ${why}` : null });
   }
   return { key: `${g.tag}/${g.scene}/${g.lights}/${g.eps ?? 'scene'}/${g.width}x${g.height}`, ...g, cases, noReference: /** @type {string | null} */ (null) };
 }
@@ -95,9 +102,10 @@ const skipGroups = () => [
 
 /**
  * The run plan.
- * @param {'tiny' | 'quick' | 'full'} mode
+ * @param {'tiny' | 'quick' | 'full'} mode @param {string} [browser] 'firefox' skips what stalls there
  */
-export function makePlan(mode) {
+export function makePlan(mode, browser = 'chromium') {
+  skipAbove = browser === 'firefox' ? SKIP_FIREFOX : SKIP;
   /** @type {any[]} */ const groups = [];
   if (mode === 'tiny') {
     const t = { scene: 'plaza', lights: 32, eps: 1 / 16, width: 128, height: 72, tag: 'tiny' };

@@ -51,7 +51,7 @@ function commit() {
  */
 export async function runBench(o) {
   const t0 = Date.now(), started = commit(); // HEAD may move while a long run goes on
-  const plan = makePlan(o.mode);
+  const plan = makePlan(o.mode, o.browser);
   if (o.only) plan.groups = plan.groups.filter((/** @type {any} */ g) => g.tag === o.only);
   if (!plan.groups.length) throw new Error(`--only ${o.only}: no group of the ${o.mode} plan has that tag`);
   Object.assign(ENGINE_VERSIONS, { babylon: `@babylonjs/core ${pkgVersion('@babylonjs/core')}`, playcanvas: `playcanvas ${pkgVersion('playcanvas')}`, three: `three ${pkgVersion('three')}` });
