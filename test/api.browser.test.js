@@ -15,16 +15,20 @@ const cam = camera({ eye: [0, 12, 40], target: [0, 0, 0], aspect: W / H });
 const CAM = { view: cam.view, projection: cam.projection };
 const cam2 = camera({ eye: [1, 12, 40], target: [0, 0, 0], aspect: W / H });
 const CAM2 = { view: cam2.view, projection: cam2.projection };
-/** A counted context and a clustered lighting with n plaza lights, resized and updated once. */
-function countedSetup(n, options = {}) {
+/**
+ * A context (counted when `counted`: the module then gets the counting wrapper) and a clustered
+ * lighting with n plaza lights, resized and updated once. `raw` is the unwrapped context.
+ */
+function plazaSetup(n, options = {}, counted = false) {
   const { gl: raw } = makeContext(W, H);
-  const w = countingContext(raw);
-  const cl = createClusteredLighting(w.gl, { maxLights: n, ...options });
+  const w = counted ? countingContext(raw) : null;
+  const cl = createClusteredLighting(w ? w.gl : raw, { maxLights: n, ...options });
   cl.setLights(plazaLights(n));
   cl.resize(W, H);
   cl.update(CAM);
   return { raw, w, cl };
 }
+const countedSetup = (n, options = {}) => plazaSetup(n, options, true);
 
 const SYNC_CALLS = ['readPixels', 'getBufferSubData', 'finish', 'clientWaitSync', 'getSyncParameter', 'getQueryParameter',
   'getError', 'getShaderParameter', 'checkFramebufferStatus', 'fenceSync', 'getShaderInfoLog', 'getProgramInfoLog'];
@@ -154,11 +158,7 @@ describe('update()', () => {
 });
 
 test('resize() after a frame that left our textures bound does not rebind deleted ones', () => {
-  const { gl } = makeContext(W, H);
-  const cl = createClusteredLighting(gl, { maxLights: 256, checkErrors: true });
-  cl.setLights(plazaLights(256));
-  cl.resize(W, H);
-  cl.update(CAM);
+  const { raw: gl, cl } = plazaSetup(256, { checkErrors: true });
   const r = createSceneRenderer(gl, cl, plazaMesh());
   renderPixels(gl, r, { viewProj: cam.viewProj, eye: cam.eye }); // twgl leaves the chunk's textures on units 0..5
   cl.resize(W + 8, H + 4); // reallocates (deletes) them
@@ -298,11 +298,7 @@ describe('overflow never drops a light', () => {
 
 describe('binding without twgl', () => {
   test('bindUniforms() on a raw WebGL2 program renders the same image as twgl.setUniforms', () => {
-    const { gl } = makeContext(W, H);
-    const cl = createClusteredLighting(gl, { maxLights: 256, checkErrors: true });
-    cl.setLights(plazaLights(256));
-    cl.resize(W, H);
-    cl.update(CAM);
+    const { raw: gl, cl } = plazaSetup(256, { checkErrors: true });
     const r = createSceneRenderer(gl, cl, plazaMesh());
     const viaTwgl = renderPixels(gl, r, { viewProj: cam.viewProj, eye: cam.eye });
     const raw = {
