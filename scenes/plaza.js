@@ -6,13 +6,24 @@ import { addBox, addGround, emptyMesh } from './geometry.js';
 export const PLAZA_CAMERA = Object.freeze({ fovY: Math.PI / 3, near: 0.1, far: 200, eye: [0, 12, 40], target: [0, 0, 0], up: [0, 1, 0] });
 export const PLAZA_MATERIAL = Object.freeze({ albedo: [0.8, 0.8, 0.8], roughness: 0.6, metallic: 0 });
 
+/**
+ * The 144 boxes (12 x 12, 7 m apart, 2 x h x 2 with h = 1 + (7 ix + 13 iz) % 5, on the ground) as
+ * {center, size}: the mesh below, the playground's plaza and the other engines' pages build them from this.
+ * @returns {{center: number[], size: number[]}[]}
+ */
+export function plazaBoxes() {
+  const out = [];
+  for (let ix = 0; ix < 12; ix++) for (let iz = 0; iz < 12; iz++) {
+    const h = 1 + ((ix * 7 + iz * 13) % 5);
+    out.push({ center: [(ix - 5.5) * 7, h / 2, (iz - 5.5) * 7], size: [2, h, 2] });
+  }
+  return out;
+}
+
 /** Ground 100 x 100 and the 12 x 12 boxes. @returns {import('./geometry.js').MeshArrays} */
 export function plazaMesh() {
   const m = addGround(emptyMesh(), 100, 0, 10);
-  for (let ix = 0; ix < 12; ix++) for (let iz = 0; iz < 12; iz++) {
-    const h = 1 + ((ix * 7 + iz * 13) % 5);
-    addBox(m, [(ix - 5.5) * 7, h / 2, (iz - 5.5) * 7], [2, h, 2]);
-  }
+  for (const b of plazaBoxes()) addBox(m, b.center, b.size);
   return m;
 }
 

@@ -43,12 +43,5 @@ export function cameraMatrices(c, aspect) {
   return { view, projection, viewProj, eye: [...c.eye] };
 }
 
-/** The 144 plaza boxes as {center, size} (bench/plaza.md), for engines that build their own meshes. */
-export function plazaBoxes() {
-  const out = [];
-  for (let ix = 0; ix < 12; ix++) for (let iz = 0; iz < 12; iz++) {
-    const h = 1 + ((ix * 7 + iz * 13) % 5);
-    out.push({ center: [(ix - 5.5) * 7, h / 2, (iz - 5.5) * 7], size: [2, h, 2] });
-  }
-  return out;
-}
+/** The plaza boxes as {center, size}, for engines that build their own meshes. */
+export { plazaBoxes } from '../../scenes/plaza.js';

@@ -2,6 +2,7 @@
 // ground, 12 x 12 buildings 1-5 m tall, thousands of coloured lights drifting between them.
 
 import { addBox, addGround, emptyMesh } from '../../scenes/geometry.js';
+import { plazaBoxes } from '../../scenes/plaza.js';
 import { hue, lookFrom } from './util.js';
 
 /** @type {import('./index.js').Scene} */
@@ -15,10 +16,7 @@ export const plaza = {
   parts() {
     const ground = addGround(emptyMesh(), 100, 0, 10);
     const buildings = emptyMesh();
-    for (let ix = 0; ix < 12; ix++) for (let iz = 0; iz < 12; iz++) {
-      const h = 1 + ((ix * 7 + iz * 13) % 5);
-      addBox(buildings, [(ix - 5.5) * 7, h / 2, (iz - 5.5) * 7], [2, h, 2]);
-    }
+    for (const b of plazaBoxes()) addBox(buildings, b.center, b.size);
     return [
       { mesh: ground, albedo: [0.35, 0.35, 0.38], roughness: 0.8, metallic: 0 },
       { mesh: buildings, albedo: [0.8, 0.8, 0.8], roughness: 0.6, metallic: 0 },

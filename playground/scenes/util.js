@@ -11,11 +11,5 @@ export function lookFrom(eye, target) {
   return { target: target.slice(), dist, yaw: Math.atan2(d[0], -d[2]), pitch: Math.asin(d[1] / dist) };
 }
 
-/** HSV(h, 1, 1) as linear RGB. @param {number} h */
-export function hue(h) {
-  /** @param {number} n */
-  const k = (n) => (n + h * 6) % 6;
-  /** @param {number} n */
-  const f = (n) => 1 - Math.max(0, Math.min(k(n), 4 - k(n), 1));
-  return [f(5), f(3), f(1)];
-}
+/** HSV(h, 1, 1) as linear RGB: the plaza's, so both scenes colour lights alike. */
+export { hue } from '../../scenes/plaza.js';
