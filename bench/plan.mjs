@@ -58,8 +58,7 @@ const SKIP = { three: 1024 };
  * In Firefox (Mesa llvmpipe) three.js's 1,024-light program does not fail: its compilation ran
  * for over 6 minutes without finishing (measured once), so Firefox runs three.js at 256 only.
  */
-const SKIP_FIREFOX = { three: 256 };
-/** @type {Record<string, number>} */ let skipAbove = SKIP;
+const FIREFOX_THREE_MAX = 256;
 
 /**
  * @param {string} grid @param {string} scene @param {number} width
@@ -82,10 +81,9 @@ function group(g, m) {
   if (m.cpu) cases.push({ ...g, page: 'ours', method: 'cpu-clustered', grid: gridOf('head', g.scene, g.width) });
   if (m.brute) cases.push({ ...g, page: 'ours', method: 'brute-force', grid: gridOf('head', g.scene, g.width) });
   for (const e of m.engines || []) {
-    const max = skipAbove[e];
+    const max = SKIP[/** @type {'three'} */ (e)];
     if (g.scene !== 'plaza') continue;
-    const why = skipAbove === SKIP ? `three.js failed to link at ${max} lights (its uniforms hold every light)` : 'in Firefox three.js\'s 1,024-light program compiled for over 6 minutes without finishing';
-    cases.push({ ...g, page: e, method: e, grid: null, skip: max !== undefined && g.lights > max ? `not run: ${why}` : null });
+    cases.push({ ...g, page: e, method: e, grid: null, skip: max !== undefined && g.lights > max ? `not run: three.js failed to link at ${max} lights (its uniforms hold every light)` : null });
   }
   return { key: `${g.tag}/${g.scene}/${g.lights}/${g.eps ?? 'scene'}/${g.width}x${g.height}`, ...g, cases, noReference: /** @type {string | null} */ (null) };
 }
@@ -93,8 +91,11 @@ function group(g, m) {
 const ENGINES = ['babylon', 'playcanvas', 'three'];
 const R = { width: 320, height: 180 };
 const halvings = (/** @type {number} */ k) => Array.from({ length: k }, (_, i) => 1 / 16 / 2 ** i);
-/** Issue 7's rows: the canonical plaza view and a deep street view (most depth to cull), 4,096 lights. */
-/** Light LOD matters where lights are small on screen: 16,384 plaza lights of range 1 m (eps 1), 2-8 px wide from here. */
+/**
+ * Issue 7's rows: the canonical plaza view and a deep street view (most depth to cull), 4,096
+ * lights; and, since light LOD matters only where lights are small on screen, 16,384 plaza lights
+ * of range 1 m (eps 1), 2-8 px wide from here.
+ */
 const skipGroups = () => [
   ...['plaza', 'street'].map((scene) => group({ scene, lights: 4096, eps: 1 / 16, ...R, tag: 'skip' }, { variants: SKIP_ITEMS })),
   group({ scene: 'plaza', lights: 16384, eps: 1, ...R, tag: 'skip' }, { variants: ['lod 2 px', 'lod 4 px', 'lod 8 px'] }),
@@ -105,7 +106,17 @@ const skipGroups = () => [
  * @param {'tiny' | 'quick' | 'full'} mode @param {string} [browser] 'firefox' skips what stalls there
  */
 export function makePlan(mode, browser = 'chromium') {
-  skipAbove = browser === 'firefox' ? SKIP_FIREFOX : SKIP;
+  const plan = planFor(mode);
+  if (browser === 'firefox') {
+    for (const g of plan.groups) for (const c of g.cases) {
+      if (c.method === 'three' && c.lights > FIREFOX_THREE_MAX) c.skip = 'not run: in Firefox three.js\'s 1,024-light program compiled for over 6 minutes without finishing';
+    }
+  }
+  return plan;
+}
+
+/** @param {'tiny' | 'quick' | 'full'} mode */
+function planFor(mode) {
   /** @type {any[]} */ const groups = [];
   if (mode === 'tiny') {
     const t = { scene: 'plaza', lights: 32, eps: 1 / 16, width: 128, height: 72, tag: 'tiny' };
@@ -115,7 +126,7 @@ export function makePlan(mode, browser = 'chromium') {
     return { mode, protocol: { warmup: 2, frames: 5, minFrames: 5, budgetMs: 300 }, groups, checkBuckets: true };
   }
   if (mode === 'quick') {
-    // About 4 minutes on 2 idle cores; brute force at 4,096 lights is 6 frames of ~15 s.
+    // About 6 minutes on 2 cores; brute force at 4,096 lights is 5 frames of ~5.6 s.
     for (const n of [1024, 4096]) groups.push(group({ scene: 'plaza', lights: n, eps: 1 / 16, ...R, tag: 'lights' }, { grids: n === 4096 ? ['head', 'rgba8'] : ['head'], variants: [TUNED], cpu: true, brute: true, engines: ENGINES }));
     groups.push(group({ scene: 'plaza', lights: 256, eps: 1 / 16, ...R, tag: 'lights' }, { engines: ['three'] }));
     groups.push(group({ scene: 'indoor', lights: 1024, eps: null, ...R, tag: 'lights' }, { cpu: true }));
