@@ -1,5 +1,6 @@
-// Library build: one ES module in dist/ with every GLSL source inlined (the ?raw imports), and
-// twgl.js / gl-matrix left as dependencies for the application's bundler to resolve.
+// Library build: ES modules in dist/ with every GLSL source inlined (the ?raw imports), and
+// twgl.js / gl-matrix left as dependencies for the application's bundler to resolve. Two
+// entries: the package itself and its float64 reference (webgl-clustered-lights/reference).
 import { defineConfig } from 'vite';
 
 export default defineConfig({
@@ -8,7 +9,7 @@ export default defineConfig({
     emptyOutDir: true,
     sourcemap: true,
     minify: false,
-    lib: { entry: 'src/index.js', formats: ['es'], fileName: () => 'webgl-clustered-lights.js' },
-    rollupOptions: { external: ['gl-matrix', 'twgl.js'] },
+    lib: { entry: { 'webgl-clustered-lights': 'src/index.js', reference: 'src/reference/index.js' }, formats: ['es'], fileName: (_format, name) => `${name}.js` },
+    rollupOptions: { external: ['gl-matrix', 'twgl.js'], output: { chunkFileNames: 'shared/[name].js' } },
   },
 });

@@ -13,7 +13,11 @@ import { chromiumArgs } from './test/engines/drivers/chromiumArgs.js';
 export { chromiumArgs };
 const chromiumPath = process.env.CHROMIUM_PATH || '/usr/bin/chromium';
 // The package name resolves to the built dist/, as an application's bundler would see it.
-const published = { alias: { 'webgl-clustered-lights': fileURLToPath(new URL('./dist/webgl-clustered-lights.js', import.meta.url)) } };
+const dist = (/** @type {string} */ f) => fileURLToPath(new URL(`./dist/${f}`, import.meta.url));
+const published = { alias: [
+  { find: /^webgl-clustered-lights$/, replacement: dist('webgl-clustered-lights.js') },
+  { find: /^webgl-clustered-lights\/reference$/, replacement: dist('reference.js') },
+] };
 
 export default defineConfig({
   test: {

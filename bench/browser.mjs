@@ -1,5 +1,5 @@
 // The browser side of the runner: one browser per run, a fresh context and page per group (every
-// method in it gets its own canvas and fresh WebGL context, bench/plaza.md), devicePixelRatio 1.
+// method in it gets its own canvas and fresh WebGL context, docs/plaza.md), devicePixelRatio 1.
 // Chromium renders WebGL2 through SwiftShader here; Firefox ESR through Mesa llvmpipe (needs X).
 import { chromium, firefox } from 'playwright-core';
 

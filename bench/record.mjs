@@ -10,7 +10,7 @@ export function quantile(a, q) {
   return s[lo] + (s[hi] - s[lo]) * (i - lo);
 }
 
-/** The images of Babylon.js and three.js are comparable to ours (bench/plaza.md); PlayCanvas's are not. */
+/** The images of Babylon.js and three.js are comparable to ours (docs/plaza.md); PlayCanvas's are not. */
 export const NOT_COMPARABLE = {
   playcanvas: 'not comparable: PlayCanvas falls off as 1 - d/r (its inverse-squared option multiplies by 16) and its diffuse has no 1/pi, so its image is much brighter than the physical reference by construction',
 };

@@ -29,7 +29,7 @@ function parseArgs(argv) {
     else if (a === '--lib') o.lib = argv[++i];
     else if (a === '--only') o.only = argv[++i];
     else if (a === '--merge') o.merge = true;
-    else if (a === '--help' || a === '-h') { console.log('usage: node bench/run.mjs [--quick | --tiny] [--browser chromium|firefox] [--out DIR] [--lib REV] [--only TAG] [--merge]\n  --lib REV: measure the library (src, passes, glsl, scenes) of commit REV instead of the working tree\n  --only TAG: only the groups of that tag (lights, lowres, eps, grid, skip, hd, tiny)\n  --merge: put this run\'s groups into the existing latest.json of --out (replacing groups of the same key), recorded under merged[]'); process.exit(0); }
+    else if (a === '--help' || a === '-h') { console.log('usage: node bench/run.mjs [--quick | --tiny] [--browser chromium|firefox] [--out DIR] [--lib REV] [--only TAG] [--merge]\n  --lib REV: measure the library (src, passes, gl, glsl, scenes) of commit REV instead of the working tree\n  --only TAG: only the groups of that tag (lights, lowres, eps, grid, skip, hd, tiny)\n  --merge: put this run\'s groups into the existing latest.json of --out (replacing groups of the same key), recorded under merged[]'); process.exit(0); }
     else throw new Error(`unknown argument ${a} (try --help)`);
   }
   return o;
@@ -41,7 +41,7 @@ function commit() {
   try {
     const h = execSync('git rev-parse HEAD', { cwd: ROOT, encoding: 'utf8' }).trim();
     const dirty = (/** @type {string} */ paths) => !!execSync(`git status --porcelain -- ${paths}`, { cwd: ROOT, encoding: 'utf8' }).trim();
-    return { hash: h + (dirty('src passes glsl scenes bench') ? '+uncommitted' : ''), libraryDirty: dirty('src passes glsl scenes') };
+    return { hash: h + (dirty('src passes gl glsl scenes bench') ? '+uncommitted' : ''), libraryDirty: dirty('src passes gl glsl scenes') };
   } catch { return { hash: 'unknown (not a git checkout)', libraryDirty: true }; }
 }
 
@@ -117,7 +117,7 @@ export async function runBench(o) {
     command: `npm run bench${o.mode === 'full' ? '' : ` -- --${o.mode}`}${o.browser !== 'chromium' ? ` --browser ${o.browser}` : ''}${o.only ? ` --only ${o.only}` : ''}`, mode: o.mode,
     browser: browserName, renderer: info?.renderer || 'unknown', userAgent: info?.userAgent || null,
     date: new Date(t0).toISOString(), commit: started.hash,
-    library: snap ? `src, passes, glsl, scenes of commit ${snap.hash}` : `working tree${started.libraryDirty ? ' (with uncommitted changes)' : ''}`, durationS: Math.round((Date.now() - t0) / 1000), interleaving: 'frame by frame: every method of a group in its own context in one page, round-robin', protocol: plan.protocol,
+    library: snap ? `src, passes, gl, glsl, scenes of commit ${snap.hash}` : `working tree${started.libraryDirty ? ' (with uncommitted changes)' : ''}`, durationS: Math.round((Date.now() - t0) / 1000), interleaving: 'frame by frame: every method of a group in its own context in one page, round-robin', protocol: plan.protocol,
     engines: { ...ENGINE_VERSIONS }, machine: `${(await import('node:os')).cpus().length} cores, no GPU (software WebGL)`,
     cases,
   };

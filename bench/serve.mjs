@@ -23,7 +23,7 @@ export function librarySnapshot(rev) {
     // Extract beside it, then rename: a concurrent run never sees a half-written snapshot.
     const tmp = `${dir}.${process.pid}`;
     fs.mkdirSync(tmp, { recursive: true });
-    execSync(`git archive ${hash} src passes glsl scenes | tar -x -C "${tmp}"`, { cwd: ROOT, shell: '/bin/bash' });
+    execSync(`git archive ${hash} src passes gl glsl scenes | tar -x -C "${tmp}"`, { cwd: ROOT, shell: '/bin/bash' });
     try { fs.renameSync(tmp, dir); } catch { fs.rmSync(tmp, { recursive: true, force: true }); }
   }
   return { hash, dir };
@@ -53,7 +53,12 @@ export async function buildPages(o = {}) {
     base: './',
     logLevel: 'warn',
     plugins: [scenesFrom],
-    resolve: { alias: { 'webgl-clustered-lights': path.join(lib, 'src/index.js') } },
+    resolve: {
+      alias: [
+        { find: /^webgl-clustered-lights$/, replacement: path.join(lib, 'src/index.js') },
+        { find: /^webgl-clustered-lights\/reference$/, replacement: path.join(lib, 'src/reference/index.js') },
+      ],
+    },
     build: {
       outDir: OUT, emptyOutDir: true, minify: false, target: 'es2022', modulePreload: false, reportCompressedSize: false,
       chunkSizeWarningLimit: 100000,

@@ -1,7 +1,7 @@
 // Light bounds in float32: src/bounds.js line by line, plus margins that make every result a
 // superset of the float64 reference (so the GPU never misses a light the reference keeps).
 //  - radii grow by 1/1024 relative plus 2^-18 of the distance to the eye: float32 positions
-//    are off by a few ulps of their magnitude, and the tangent construction needs L - r not to
+//    are off by a few ulps of their magnitude, and the tangent construction needs |c| - r not to
 //    vanish in rounding when the eye is near the sphere's surface;
 //  - pixel bounds grow by 1/64 px plus 2^-16 relative.
 const float CL_R_REL = 1.0 / 1024.0;
@@ -19,15 +19,15 @@ vec2 clSpotSphere(float range, float cosO, float sinO) {
 bool clAxisSlopeBounds(float u, float d, float r, float n, out vec2 b) {
   b = vec2(0.0);
   if (d + r < n) return false;
-  float L2 = u * u + d * d, r2 = r * r;
+  float dist2 = u * u + d * d, r2 = r * r;
   float e = n - d;
   float h = d - r < n ? sqrt(max(0.0, r2 - e * e)) : 0.0;
-  if (L2 <= r2) { b = vec2(u - h, u + h) / n; return true; }
-  float L = sqrt(L2);
-  float t = sqrt(max(0.0, (L - r) * (L + r)));
+  if (dist2 <= r2) { b = vec2(u - h, u + h) / n; return true; }
+  float dist = sqrt(dist2);
+  float t = sqrt(max(0.0, (dist - r) * (dist + r)));
   float tt = t * t, tr = t * r;
-  float hiU = (tt * u + tr * d) / L2, hiD = (tt * d - tr * u) / L2;
-  float loU = (tt * u - tr * d) / L2, loD = (tt * d + tr * u) / L2;
+  float hiU = (tt * u + tr * d) / dist2, hiD = (tt * d - tr * u) / dist2;
+  float loU = (tt * u - tr * d) / dist2, loD = (tt * d + tr * u) / dist2;
   b.y = hiD >= n ? hiU / hiD : (u + h) / n;
   b.x = loD >= n ? loU / loD : (u - h) / n;
   return true;

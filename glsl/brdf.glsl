@@ -68,9 +68,8 @@ vec3 clShadeInRange(ClShading p, ClLight L, vec3 toL, float d2) {
   float atten = win * win / max(d2, CL_MIN_D2);
   vec3 l = toL * inversesqrt(max(d2, 1.0e-30));
 #if CL_SPOTS // compiled out by the variant for scenes without spot lights
-  if (L.cosOuter > -1.5) {
-    float cd = dot(-l, L.direction);
-    float k = clamp((cd - L.cosOuter) / max(L.cosInner - L.cosOuter, 1.0e-4), 0.0, 1.0);
+  if (clIsSpot(L.cosOuter)) {
+    float k = clSpotFactor(L, l);
     if (k <= 0.0) return vec3(0.0);
     atten *= k * k;
   }
@@ -95,9 +94,8 @@ vec3 clShadeLightPhysical(ClSurface s, ClLight L) {
   float d2 = dot(toL, toL);
   float atten = 1.0 / max(d2, CL_MIN_D2);
   vec3 l = toL * inversesqrt(max(d2, 1.0e-30));
-  if (L.cosOuter > -1.5) {
-    float cd = dot(-l, L.direction);
-    float k = clamp((cd - L.cosOuter) / max(L.cosInner - L.cosOuter, 1.0e-4), 0.0, 1.0);
+  if (clIsSpot(L.cosOuter)) {
+    float k = clSpotFactor(L, l);
     if (k <= 0.0) return vec3(0.0);
     atten *= k * k;
   }

@@ -13,6 +13,7 @@
 #include "grid"
 #include "lights"
 #include "masks"
+#include "records"
 #include "brdf"
 
 uniform highp usampler2D clRecords;
@@ -75,15 +76,16 @@ bool clNext(inout ClCursor c) {
   if (!c.overflow) {
 #endif
     if (c.k >= c.count) return false;
-    int u = 1 + (c.k >> 1);
+    int u = clRecordUint(c.k);
     uint v = texelFetch(clRecords, c.record + ivec2(u >> 2, 0), 0)[u & 3];
-    c.light = int((c.k & 1) == 0 ? (v & 0xFFFFu) : (v >> 16));
+    c.light = clRecordIndexOf(v, c.k);
     c.k++;
     return true;
 #if CL_OVERFLOW
   }
   // Overflow: the record holds only the first CL_CAPACITY lights, so walk the cluster's
-  // tile AND slice masks (a superset, ascending). Slower, never drops a light.
+  // tile AND slice masks (a superset, ascending). Slower, never drops a light. One of the three
+  // deliberate copies of the mask walk (see compact.vert): change all three together.
   while (true) {
     if (c.chan < 4) {
       uint b = c.bits[c.chan];
@@ -115,8 +117,7 @@ bool clNext(inout ClCursor c) {
 // end there. The shading loops below prepare the surface once, not once per light (measured:
 // the forward pass 12-15 % faster in SwiftShader, with pow() gone from the Fresnel term).
 vec3 clShadeIndexAt(ClShading s, int i) {
-  uint ui = uint(i);
-  ivec2 p = ivec2(int((ui % uint(CL_LIGHTS_PER_ROW)) * 3u), int(ui / uint(CL_LIGHTS_PER_ROW)));
+  ivec2 p = clLightTexel(i);
   vec4 a = texelFetch(clLights, p, 0);
   vec3 toL = a.xyz - s.position;
   float d2 = dot(toL, toL);
@@ -143,6 +144,7 @@ vec3 clShade(ClSurface s) {
 #if CL_OVERFLOW
   if (count > CL_CAPACITY) {
     // Overflow: walk the tile AND slice masks (a superset, ascending); never drops a light.
+    // The third deliberate copy of the mask walk (see compact.vert).
     for (int g = 0; g < clCounts.z; g++) {
       uint words = clGroupWords(cc.xy, cc.z, g);
       while (words != 0u) {
@@ -164,10 +166,9 @@ vec3 clShade(ClSurface s) {
   }
 #endif
   for (int k = 0; k < count; k++) {
-    int u = 1 + (k >> 1); // index k: uint u of the record, half k & 1
-    if ((k & 7) == 6) t = texelFetch(clRecords, rec + ivec2(u >> 2, 0), 0); // 8 indices per texel
-    uint v = t[u & 3];
-    sum += clShadeIndexAt(p, int((k & 1) == 0 ? (v & 0xFFFFu) : (v >> 16)));
+    int u = clRecordUint(k);
+    if ((u & 3) == 0 && (k & 1) == 0) t = texelFetch(clRecords, rec + ivec2(u >> 2, 0), 0); // next texel
+    sum += clShadeIndexAt(p, clRecordIndexOf(t[u & 3], k));
   }
   return sum;
 }

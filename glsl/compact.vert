@@ -3,22 +3,22 @@
 // walk the set bits in ascending order, keep the lights that pass the cluster box test, and
 // write the record {count, 16-bit indices...}. Ascending order is what makes the clustered
 // image equal the brute-force loop (same additions in the same order).
-//   uint 0 = number of lights in the cluster (may exceed CL_CAPACITY: overflow)
-//   uint 1 + k/2, half k%2 = index k (k < CL_CAPACITY)
+// The record layout is records.glsl's (passes/layout.js).
 #include "common"
 #include "grid"
 #include "masks"
 #include "tests"
 #include "boundsRecord"
+#include "records"
 #include "depth"
 
 CL_RECORD_OUTPUTS
 
 bool clCandidate(int i, vec4 slopes, vec2 depths) {
-  vec4 sph = clBoundsTexel(i, 0);
-  vec4 sl = clBoundsTexel(i, 2);
+  vec4 sph = clBoundsTexel(i, CL_BOUNDS_SPHERE);
+  vec4 sl = clBoundsTexel(i, CL_BOUNDS_SLICES);
   vec4 apex = vec4(0.0), axis = vec4(0.0);
-  if (sl.z > -1.5) { apex = clBoundsTexel(i, 3); axis = clBoundsTexel(i, 4); }
+  if (clIsSpot(sl.z)) { apex = clBoundsTexel(i, CL_BOUNDS_APEX); axis = clBoundsTexel(i, CL_BOUNDS_AXIS); }
   return clLightMeetsCluster(slopes, depths, sph, sl.zw, apex, axis.xyz);
 }
 
@@ -40,6 +40,9 @@ void main() {
   vec2 tr = clTileDepthRange(t);
   if (depths.x > tr.y * (1.0 + CL_D_REL) || (depths.y >= 0.0 && depths.y < tr.x * (1.0 - CL_D_REL))) groups = 0;
 #endif
+  // The mask walk (occupied words, tile AND slice bits, ascending). Written out three times on
+  // purpose, here and twice in clustered.glsl (clNext, clShade): GLSL has no callbacks, and a
+  // cursor passed inout costs more than the work in SwiftShader. A change to one is a change to all.
   for (int g = 0; g < groups; g++) {
     uint words = clGroupWords(t, s, g);
     while (words != 0u) {
@@ -56,8 +59,8 @@ void main() {
           if (clCandidate(i, slopes, depths)) {
             if (count < uint(CL_CAPACITY)) {
               int k = int(count);
-              int u = 1 + (k >> 1);
-              rec[u >> 2][u & 3] |= uint(i) << uint(16 * (k & 1));
+              int u = clRecordUint(k);
+              rec[u >> 2][u & 3] |= clRecordBits(i, k);
             }
             count++;
           }

@@ -1,8 +1,10 @@
-// The cluster grid in float32: the formulas of src/grid.js (the float64 reference), in step.
+// The cluster grid in float32: the formulas of src/reference/grid.js (the float64 reference), in
+// step. The uniforms are the frame's (glsl/frameUniforms.js).
 uniform ivec4 clGrid;    // tilesX, tilesY, slices, tileSize (pixels)
 uniform vec4 clScreen;   // width, height (pixels), near, far
 uniform vec4 clSlicing;  // sliceNear, sliceScale = (S-1)/log2(far/sliceNear), log2(sliceNear), far
 uniform vec4 clProj;     // p00, p11, p02, p12 (x_ndc = p00 * x/d - p02, d = -z_view)
+uniform vec4 clProjZ;    // p22, p23, 0, 0 (z_ndc = (p22 z_view + p23) / d); all of the projection divided by -m[11]
 uniform ivec4 clCounts;  // light count, active mask words, active occupancy groups, LOD pixels (0: off)
 
 #if CL_DEPTH_CULLING

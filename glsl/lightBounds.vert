@@ -1,6 +1,6 @@
 #version 300 es
 // Pass lightBounds: one vertex per light, transform feedback, rasterizer discard.
-// Output: the bounds record of boundsRecord.glsl.
+// Output: the bounds record of boundsRecord.glsl, one varying per texel in BOUNDS_RECORD order.
 #include "common"
 #include "grid"
 #include "lights"
@@ -21,7 +21,7 @@ void main() {
   gl_PointSize = 1.0;
   ClLight L = clFetchLight(gl_VertexID);
   vec3 apex = (clView * vec4(L.position, 1.0)).xyz;
-  bool spot = L.cosOuter > -1.5;
+  bool spot = clIsSpot(L.cosOuter);
   vec3 axis = spot ? normalize(mat3(clView) * L.direction) : vec3(0.0, 0.0, -1.0);
   float cosO = spot ? L.cosOuter : -2.0;
   float sinO = spot ? sqrt(max(0.0, 1.0 - cosO * cosO)) : 0.0;

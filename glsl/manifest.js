@@ -15,9 +15,10 @@ import grid from './grid.glsl?raw';
 import lightBoundsVert from './lightBounds.vert?raw';
 import lightRasterVert from './lightRaster.vert?raw';
 import lights from './lights.glsl?raw';
+import maskQuad from './maskQuad.glsl?raw';
 import masks from './masks.glsl?raw';
 import occupancyFrag from './occupancy.frag?raw';
-import selfTestFrag from './selfTest.frag?raw';
+import records from './records.glsl?raw';
 import selfTestVert from './selfTest.vert?raw';
 import sliceMaskFrag from './sliceMask.frag?raw';
 import tests from './tests.glsl?raw';
@@ -25,10 +26,10 @@ import tileMaskFrag from './tileMask.frag?raw';
 
 /** All GLSL sources by the name `#include` and the passes use. */
 export const sources = Object.freeze({
-  bounds, boundsRecord, brdf, clustered, common, depth, grid, lights, masks, tests,
+  bounds, boundsRecord, brdf, clustered, common, depth, grid, lights, maskQuad, masks, records, tests,
   'depthTiles.frag': depthTilesFrag, 'depthSlicing.frag': depthSlicingFrag,
   'compact.vert': compactVert, 'discard.frag': discardFrag, 'fullscreen.vert': fullscreenVert,
   'lightBounds.vert': lightBoundsVert, 'lightRaster.vert': lightRasterVert, 'occupancy.frag': occupancyFrag,
-  'selfTest.vert': selfTestVert, 'selfTest.frag': selfTestFrag, 'sliceMask.frag': sliceMaskFrag,
+  'selfTest.vert': selfTestVert, 'sliceMask.frag': sliceMaskFrag,
   'tileMask.frag': tileMaskFrag,
 });

@@ -1,8 +1,9 @@
 // Per-tile and per-cluster light tests (src/bounds.js tests 2 and 4), conservative in float32.
 // A light here is its bounds record: sphere = (view centre, inflated radius),
-// cone = (cosOuter, sinOuter) with cosOuter < -1.5 for point lights, apex = (view pos, range),
-// axis = view direction.
+// cone = (cosOuter, sinOuter) with cosOuter below CL_SPOT_TEST for point lights,
+// apex = (view pos, range), axis = view direction.
 #include "grid"
+#include "lights"
 #include "bounds"
 
 const float CL_COS_EPS = 1.0 / 262144.0;
@@ -17,10 +18,10 @@ bool clSphereMeetsTileCone(ivec2 t, vec4 sph) {
   vec3 c2 = normalize(vec3(s.x, s.w, -1.0)), c3 = normalize(vec3(s.y, s.w, -1.0));
   float cosA = min(min(dot(ax, c0), dot(ax, c1)), min(dot(ax, c2), dot(ax, c3)));
   float sinA = max(max(length(cross(ax, c0)), length(cross(ax, c1))), max(length(cross(ax, c2)), length(cross(ax, c3))));
-  float L = length(sph.xyz);
-  if (L <= sph.w) return true;
-  float sinB = sph.w / L, cosB = sqrt(max(0.0, 1.0 - sinB * sinB));
-  float cosC = dot(ax, sph.xyz) / L;
+  float dist = length(sph.xyz);
+  if (dist <= sph.w) return true;
+  float sinB = sph.w / dist, cosB = sqrt(max(0.0, 1.0 - sinB * sinB));
+  float cosC = dot(ax, sph.xyz) / dist;
   return cosC >= cosA * cosB - sinA * sinB - CL_COS_EPS;
 }
 
@@ -36,7 +37,7 @@ bool clLightMeetsCluster(vec4 slopes, vec2 depths, vec4 sph, vec2 cone, vec4 ape
   vec3 hi = vec3(max(slopes.y * a, slopes.y * b), max(slopes.w * a, slopes.w * b), -a);
   vec3 e = max(max(lo - sph.xyz, vec3(0.0)), sph.xyz - hi);
   if (dot(e, e) > sph.w * sph.w) return false;
-  if (cone.x < -1.5) return true;
+  if (!clIsSpot(cone.x)) return true;
   vec3 m = 0.5 * (lo + hi) - apex.xyz;
   float rho = 0.5 * length(hi - lo) * (1.0 + CL_R_REL) + length(apex.xyz) * CL_R_ABS;
   float v1 = dot(m, axis);

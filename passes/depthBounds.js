@@ -3,8 +3,9 @@
 // slicing for it (one fragment). Both land in RGBA32UI targets as float bits, since integer
 // render targets need no extension; nothing is read back. Disabled, it keeps 1x1 placeholders.
 
-import { buildProgram } from '../src/gl/program.js';
-import { applyFrame, locate, targetSet } from '../src/gl/uniforms.js';
+import { buildProgram } from '../gl/program.js';
+import { targetSet } from '../gl/targets.js';
+import { applyFrame, frameLocations } from './frame.js';
 
 /**
  * The depth input of one frame, checked by src/frame.js.
@@ -13,33 +14,35 @@ import { applyFrame, locate, targetSet } from '../src/gl/uniforms.js';
 
 /**
  * @param {WebGL2RenderingContext} gl
- * @param {import('./lightBounds.js').PassContext & {enabled: boolean}} ctx
+ * @param {import('./frame.js').PassContext & {enabled: boolean}} ctx
  */
 export function createDepthBoundsPass(gl, ctx) {
-  const { res } = ctx;
+  const { tracker } = ctx;
   /** @param {string} frag */
-  const build = (frag) => buildProgram(gl, res, { pass: 'depthBounds', vert: 'fullscreen.vert', frag, sources: ctx.sources, defines: ctx.defines });
+  const build = (frag) => buildProgram(gl, tracker, { pass: 'depthBounds', vert: 'fullscreen.vert', frag, sources: ctx.sources, defines: ctx.defines });
   const programs = ctx.enabled ? [build('depthTiles.frag'), build('depthSlicing.frag')] : [];
-  const locs = programs.map((p) => locate(gl, p, ['clDepth', 'clDepthParams', 'clDepthValid', 'clTileDepthIn']));
-  const vao = res.vertexArray();
-  const targets = targetSet(gl, res);
+  const locs = programs.map((p) => frameLocations(gl, p, ['clDepth', 'clDepthParams', 'clDepthValid', 'clTileDepthIn']));
+  const vao = tracker.vertexArray();
+  const targets = targetSet(gl, tracker);
 
   return {
+    /** per-tile depth ranges (glsl/depth.glsl) */
     get tileDepth() { return targets.list[0].tex; },
-    get slicing() { return targets.list[1].tex; },
+    /** the slicing the GPU chose, a 1x1 texture (read by clSlicingNow() in glsl/grid.glsl) */
+    get slicingTexture() { return targets.list[1].tex; },
     /** framebuffers of the two targets, for debug readback */
     get framebuffers() { return targets.list.map((t) => t.fb); },
-    /** @param {import('../src/layout.js').Layout} L */
-    resize(L) {
+    /** @param {import('./layout.js').Layout} layout */
+    resize(layout) {
       targets.release();
-      targets.add(gl.RGBA32UI, ctx.enabled ? L.tilesX : 1, ctx.enabled ? L.tilesY : 1, [0, 0, 0, 0], ctx.enabled);
+      targets.add(gl.RGBA32UI, ctx.enabled ? layout.tilesX : 1, ctx.enabled ? layout.tilesY : 1, [0, 0, 0, 0], ctx.enabled);
       targets.add(gl.RGBA32UI, 1, 1, [0, 0, 0, 0], ctx.enabled);
     },
     /**
-     * @param {import('../src/gl/uniforms.js').FrameUniforms} u @param {DepthInput | null} depth
-     * @param {ArrayLike<number>} projection the frame's projection (P22, P23 turn depth into view depth)
+     * @param {import('../glsl/frameUniforms.js').FrameUniforms} u the frame (its clProjZ turns depth into view depth)
+     * @param {DepthInput | null} depth
      */
-    run(u, depth, projection) {
+    run(u, depth) {
       if (!ctx.enabled) return;
       gl.bindVertexArray(vao);
       targets.list.forEach((t, k) => {
@@ -52,8 +55,7 @@ export function createDepthBoundsPass(gl, ctx) {
         if (k === 0) {
           gl.bindTexture(gl.TEXTURE_2D, depth ? depth.texture : null);
           gl.uniform1i(locs[k].clDepth, 0);
-          const w = -projection[11]; // clip w = -w*z: normalise like projectionParams() does
-          gl.uniform4f(locs[k].clDepthParams, projection[10] / w, projection[14] / w, depth ? depth.clearDepth : 1, depth && depth.zeroToOne ? 1 : 0);
+          gl.uniform4f(locs[k].clDepthParams, depth ? depth.clearDepth : 1, depth && depth.zeroToOne ? 1 : 0, 0, 0);
         } else {
           gl.bindTexture(gl.TEXTURE_2D, targets.list[0].tex);
           gl.uniform1i(locs[k].clTileDepthIn, 0);
@@ -66,7 +68,7 @@ export function createDepthBoundsPass(gl, ctx) {
     },
     dispose() {
       targets.release();
-      for (const o of [...programs, vao]) res.release(o);
+      for (const o of [...programs, vao]) tracker.release(o);
     },
   };
 }

@@ -2,37 +2,38 @@
 // texel), so that compaction and the overflow fallback skip empty words instead of fetching
 // every word of every cluster. With `enabled: false` it keeps 1x1 placeholders and does nothing.
 
-import { buildProgram } from '../src/gl/program.js';
-import { applyFrame, locate, targetSet } from '../src/gl/uniforms.js';
+import { buildProgram } from '../gl/program.js';
+import { targetSet } from '../gl/targets.js';
+import { applyFrame, frameLocations } from './frame.js';
 
 /**
  * @param {WebGL2RenderingContext} gl
- * @param {import('./lightBounds.js').PassContext & {enabled: boolean}} ctx
+ * @param {import('./frame.js').PassContext & {enabled: boolean}} ctx
  */
 export function createOccupancyPass(gl, ctx) {
-  const { res } = ctx;
-  const program = ctx.enabled ? buildProgram(gl, res, {
+  const { tracker } = ctx;
+  const program = ctx.enabled ? buildProgram(gl, tracker, {
     pass: 'occupancy', vert: 'fullscreen.vert', frag: 'occupancy.frag', sources: ctx.sources, defines: ctx.defines,
   }) : null;
-  const locs = program ? locate(gl, program, ['clSource', 'clOccLayout']) : {};
-  const vao = res.vertexArray();
-  const targets = targetSet(gl, res);
+  const locs = program ? frameLocations(gl, program, ['clSource', 'clOccLayout']) : {};
+  const vao = tracker.vertexArray();
+  const targets = targetSet(gl, tracker);
 
   return {
     get tileOcc() { return targets.list[0].tex; },
     get sliceOcc() { return targets.list[1].tex; },
-    /** @param {import('../src/layout.js').Layout} L */
-    resize(L) {
+    /** @param {import('./layout.js').Layout} layout */
+    resize(layout) {
       targets.release();
       if (!program) { // placeholders keep the samplers valid
         for (let k = 0; k < 2; k++) targets.add(gl.R32UI, 1, 1, [0, 0, 0, 0], false);
         return;
       }
-      targets.add(gl.R32UI, L.tileOcc.width, L.tileOcc.height, [L.tileMask.perRow, L.tileOcc.perRow, L.tilesX, L.tilesY]);
-      targets.add(gl.R32UI, L.sliceOcc.width, L.sliceOcc.height, [L.sliceMask.perRow, L.sliceOcc.perRow, L.slices, 1]);
+      targets.add(gl.R32UI, layout.tileOcc.width, layout.tileOcc.height, [layout.tileMask.perRow, layout.tileOcc.perRow, layout.tilesX, layout.tilesY]);
+      targets.add(gl.R32UI, layout.sliceOcc.width, layout.sliceOcc.height, [layout.sliceMask.perRow, layout.sliceOcc.perRow, layout.slices, 1]);
     },
     /**
-     * @param {import('../src/gl/uniforms.js').FrameUniforms} u
+     * @param {import('../glsl/frameUniforms.js').FrameUniforms} u
      * @param {WebGLTexture} tileMask @param {WebGLTexture} sliceMask
      */
     run(u, tileMask, sliceMask) {
@@ -55,8 +56,8 @@ export function createOccupancyPass(gl, ctx) {
     },
     dispose() {
       targets.release();
-      res.release(program);
-      res.release(vao);
+      tracker.release(program);
+      tracker.release(vao);
     },
   };
 }

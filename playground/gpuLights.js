@@ -1,14 +1,15 @@
 // GPU-resident lights: a transform feedback "particle" pass moves every light on the GPU and
-// writes a buffer in the light store layout (12 floats per light); cl.useGpuLights({ buffer })
+// writes a buffer in the light store layout (LIGHT_FLOATS per light); cl.useGpuLights({ buffer })
 // copies it into the store GPU-side. The frame loop then does no per-light CPU work at all:
 // one uniform and one draw here, whatever the light count.
 
 import * as twgl from 'twgl.js';
+import { LIGHT_FLOATS } from 'webgl-clustered-lights';
 import { MOTION_FLOATS, MOTION_GLSL } from './motion.js';
 import DISCARD_FS from './glsl/discard.frag?raw';
 import VS from './glsl/gpuLights.vert?raw';
 
-const IN_FLOATS = 12 + MOTION_FLOATS; // per light: the packed light at t = 0, then its motion
+const IN_FLOATS = LIGHT_FLOATS + MOTION_FLOATS; // per light: the packed light at t = 0, then its motion
 
 /** @param {WebGL2RenderingContext} gl */
 export function createGpuLights(gl) {
@@ -32,7 +33,7 @@ export function createGpuLights(gl) {
   let count = 0;
 
   return {
-    /** The buffer cl.useGpuLights reads (12 floats per light). */
+    /** The buffer cl.useGpuLights reads (LIGHT_FLOATS per light). */
     get buffer() { return output; },
     get count() { return count; },
 
@@ -44,8 +45,8 @@ export function createGpuLights(gl) {
       count = L.count;
       const data = new Float32Array(Math.max(1, count) * IN_FLOATS);
       for (let i = 0; i < count; i++) {
-        data.set(L.base.subarray(i * 12, i * 12 + 12), i * IN_FLOATS);
-        data.set(L.motion.subarray(i * MOTION_FLOATS, (i + 1) * MOTION_FLOATS), i * IN_FLOATS + 12);
+        data.set(L.base.subarray(i * LIGHT_FLOATS, (i + 1) * LIGHT_FLOATS), i * IN_FLOATS);
+        data.set(L.motion.subarray(i * MOTION_FLOATS, (i + 1) * MOTION_FLOATS), i * IN_FLOATS + LIGHT_FLOATS);
       }
       gl.bindBuffer(gl.ARRAY_BUFFER, input);
       gl.bufferData(gl.ARRAY_BUFFER, data, gl.STATIC_DRAW);

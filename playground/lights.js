@@ -2,7 +2,7 @@
 // intensity cut-off, intensity, spot fraction), packed once into the store layout; and the CPU
 // animation path, which writes every light through the public API each frame.
 
-import { checkLight, packLight, rangeForIntensity } from 'webgl-clustered-lights';
+import { LIGHT_FLOATS, packLights, rangeForIntensity } from 'webgl-clustered-lights';
 import { MOTION_FLOATS, moveLight } from './motion.js';
 import { SCENES, sceneLights } from './scenes/index.js';
 
@@ -10,7 +10,7 @@ import { SCENES, sceneLights } from './scenes/index.js';
  * @typedef {object} LightSet
  * @property {number} count
  * @property {Record<string, any>[]} specs what the CPU path hands cl.setLights (mutated in place)
- * @property {Float32Array} base packed at t = 0 (12 floats per light, the store layout)
+ * @property {Float32Array} base packed at t = 0 (LIGHT_FLOATS per light, the store layout)
  * @property {Float32Array} motion 4 floats per light (see motion.js)
  * @property {number} spots how many are spot lights
  */
@@ -23,7 +23,7 @@ export function makeLights(s) {
   const scene = SCENES[s.scene];
   const raw = sceneLights(scene, s.lights, s.seed, s.spots);
   const count = raw.length;
-  const base = new Float32Array(count * 12), motion = new Float32Array(count * MOTION_FLOATS);
+  const base = new Float32Array(count * LIGHT_FLOATS), motion = new Float32Array(count * MOTION_FLOATS);
   /** @type {any[]} */ const specs = new Array(count);
   let spots = 0;
   for (let i = 0; i < count; i++) {
@@ -38,8 +38,8 @@ export function makeLights(s) {
       spec.outerConeAngle = L.outerConeAngle ?? Math.PI / 4;
       spec.innerConeAngle = Math.min(L.innerConeAngle ?? 0, spec.outerConeAngle);
     }
-    packLight(base, i, checkLight(i, spec), [0, 0, 0]);
-    if (spec.direction) spec.direction = [base[i * 12 + 8], base[i * 12 + 9], base[i * 12 + 10]];
+    packLights([spec], base, { start: i });
+    if (spec.direction) spec.direction = [...base.subarray(i * LIGHT_FLOATS + 8, i * LIGHT_FLOATS + 11)]; // the unit direction
     motion.set(L.motion, i * MOTION_FLOATS);
     specs[i] = spec;
   }

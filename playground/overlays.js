@@ -2,7 +2,7 @@
 // store texture (so they show what the culling sees, for CPU and GPU lights alike).
 
 import * as twgl from 'twgl.js';
-import { LIGHTS_PER_ROW } from 'webgl-clustered-lights';
+import { LIGHT_TEXELS, LIGHTS_PER_ROW, POINT_MARK } from 'webgl-clustered-lights';
 import { program } from './render.js';
 import COLOUR_FS from './glsl/colour.frag?raw';
 import FULLSCREEN_VS from './glsl/fullscreen.vert?raw';
@@ -17,7 +17,7 @@ const VERTS_PER_LIGHT = 3 * 40 * 2;
 export function createOverlays(gl) {
   const grid = program(gl, 'tile grid (playground/glsl/grid.frag)', [FULLSCREEN_VS, GRID_FS]);
   const volumes = program(gl, 'light volumes (playground/glsl/volumes.vert)',
-    [VOLUMES_VS.replace('precision highp float;', `precision highp float;\n#define PL_LIGHTS_PER_ROW ${LIGHTS_PER_ROW}`), COLOUR_FS]);
+    [VOLUMES_VS.replace('precision highp float;', `precision highp float;\n#define PL_LIGHTS_PER_ROW ${LIGHTS_PER_ROW}\n#define PL_LIGHT_TEXELS ${LIGHT_TEXELS}\n#define PL_POINT_MARK ${POINT_MARK.toFixed(1)}`), COLOUR_FS]);
   const empty = gl.createVertexArray();
 
   return {

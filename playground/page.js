@@ -1,7 +1,7 @@
 // Page helpers: errors and notices in plain words (never a blank canvas), pixel capture for the
 // tests, and the slice depths the slice legend lists.
 
-import { makeGrid, sliceDepthRange } from 'webgl-clustered-lights';
+import { makeGrid, sliceDepthRange } from 'webgl-clustered-lights/reference';
 import { cameraMatrices } from './camera.js';
 import { SCENES } from './scenes/index.js';
 

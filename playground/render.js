@@ -4,7 +4,7 @@
 // modes and views go through the same code.
 
 import * as twgl from 'twgl.js';
-import { LIGHTS_PER_ROW } from 'webgl-clustered-lights';
+import { LIGHT_TEXELS, LIGHTS_PER_ROW } from 'webgl-clustered-lights';
 import { HEAT_GLSL } from './legend.js';
 import DEBUG_FS from './glsl/debug.frag?raw';
 import FORWARD_FS from './glsl/forward.frag?raw';
@@ -37,7 +37,7 @@ export function createRenderer(gl) {
   let parts = [];
   /** @type {{chunk: string, forward: twgl.ProgramInfo, debug: twgl.ProgramInfo} | null} */
   let programs = null;
-  const define = `#define PL_LIGHTS_PER_ROW ${LIGHTS_PER_ROW}\n`;
+  const define = `#define PL_LIGHTS_PER_ROW ${LIGHTS_PER_ROW}\n#define PL_LIGHT_TEXELS ${LIGHT_TEXELS}\n`;
   const markers = program(gl, 'markers (playground/glsl/markers.vert)', [MARKERS_VS.replace('precision highp float;', `precision highp float;\n${define}`), MARKERS_FS]);
 
   /** @param {twgl.ProgramInfo} pi @param {Record<string, any>} u @param {boolean} transparent @param {number[]} eye */

@@ -7,7 +7,12 @@ import { defineConfig } from 'vite';
 const root = fileURLToPath(new URL('.', import.meta.url));
 export default defineConfig({
   root,
-  resolve: { alias: { 'webgl-clustered-lights': fileURLToPath(new URL('../src/index.js', import.meta.url)) } },
+  resolve: {
+    alias: [
+      { find: /^webgl-clustered-lights$/, replacement: fileURLToPath(new URL('../src/index.js', import.meta.url)) },
+      { find: /^webgl-clustered-lights\/reference$/, replacement: fileURLToPath(new URL('../src/reference/index.js', import.meta.url)) },
+    ],
+  },
   optimizeDeps: { include: ['lil-gui', 'twgl.js', 'gl-matrix'] },
   server: { host: '127.0.0.1', port: 5173, strictPort: false, open: false, fs: { allow: [fileURLToPath(new URL('..', import.meta.url))] } },
   build: { outDir: fileURLToPath(new URL('../dist-playground', import.meta.url)), emptyOutDir: true },

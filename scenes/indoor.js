@@ -1,7 +1,7 @@
 // "indoor": a dense indoor scene of corridors and rooms on a 10 x 10 grid of 6 m cells, many
 // small ceiling and wall lights (warm points, a share of downward spots). Procedural, seeded.
 
-import { mulberry32 } from '../src/index.js';
+import { mulberry32 } from './random.js';
 import { addBox, addGround, emptyMesh } from './geometry.js';
 
 export const INDOOR_CAMERA = Object.freeze({ fovY: Math.PI / 2.4, near: 0.05, far: 80, eye: [-1.5, 1.7, -26], target: [1, 1.4, 0], up: [0, 1, 0] });

@@ -1,6 +1,6 @@
-// The canonical benchmark scene "plaza" (bench/plaza.md): every number derives from here.
+// The canonical benchmark scene "plaza" (docs/plaza.md): every number derives from here.
 
-import { mulberry32 } from '../src/index.js';
+import { mulberry32 } from './random.js';
 import { addBox, addGround, emptyMesh } from './geometry.js';
 
 export const PLAZA_CAMERA = Object.freeze({ fovY: Math.PI / 3, near: 0.1, far: 200, eye: [0, 12, 40], target: [0, 0, 0], up: [0, 1, 0] });

@@ -1,6 +1,7 @@
 // A small forward renderer over twgl.js that shades a mesh with the clustered lighting chunk:
-// the same code serves the tests, the playground and the benchmark. `mode` 0 = clustered
-// (clShade), 1 = brute force (clShadeAll); one program, so both paths compile the same way.
+// the same code serves the tests and the benchmark (the playground has its own renderer,
+// playground/render.js). `mode` 0 = clustered (clShade), 1 = brute force (clShadeAll); one
+// program, so both paths compile the same way.
 
 import * as twgl from 'twgl.js';
 

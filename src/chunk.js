@@ -1,12 +1,42 @@
-// The forward-shading GLSL chunk an application pastes into its fragment shader, and the two
-// ways to bind what it reads: twgl.setUniforms(programInfo, cl.uniforms), or bindUniforms() for
-// raw WebGL2.
+// The forward-shading GLSL chunk an application pastes into its fragment shader, the textures it
+// samples (named once, here), and the two ways to bind them: twgl.setUniforms(programInfo,
+// cl.uniforms), or bindUniforms() for raw WebGL2.
 
-import { preprocess } from './gl/preprocess.js';
-import { FRAME_UNIFORMS, applyFrame } from './gl/uniforms.js';
+import { preprocess } from '../gl/preprocess.js';
+import { applyFrame, frameLocations } from '../passes/frame.js';
 
-/** Texture uniforms of the chunk, in the order bindUniforms() assigns units. */
-export const CHUNK_TEXTURES = ['clLights', 'clRecords', 'clTileMask', 'clSliceMask', 'clTileOcc', 'clSliceOcc'];
+/**
+ * The chunk's sampler uniforms, in the order bindUniforms() assigns units, and which texture
+ * each one samples: the light source's, or the pipeline's (passes/pipeline.js getters).
+ * clSlicingTex exists only with depth-aware culling.
+ */
+const TEXTURES = Object.freeze({
+  clLights: 'lights', clRecords: 'records', clTileMask: 'tileMask', clSliceMask: 'sliceMask',
+  clTileOcc: 'tileOcc', clSliceOcc: 'sliceOcc', clSlicingTex: 'slicingTexture',
+});
+
+/**
+ * Names of the chunk's sampler uniforms for a configuration.
+ * @param {boolean} depthCulling
+ * @returns {string[]}
+ */
+export function chunkTextures(depthCulling) {
+  return Object.keys(TEXTURES).filter((n) => depthCulling || n !== 'clSlicingTex');
+}
+
+/**
+ * This frame's texture for each sampler name.
+ * @param {string[]} names @param {Record<string, any>} pipe the pipeline @param {WebGLTexture | null} lights
+ * @returns {Record<string, WebGLTexture | null>}
+ */
+export function chunkTextureValues(names, pipe, lights) {
+  /** @type {Record<string, WebGLTexture | null>} */ const out = {};
+  for (const n of names) {
+    const from = TEXTURES[/** @type {keyof typeof TEXTURES} */ (n)];
+    out[n] = from === 'lights' ? lights : pipe[from];
+  }
+  return out;
+}
 
 /**
  * @param {Record<string, string>} sources @param {Record<string, string | number | boolean>} defines
@@ -21,13 +51,12 @@ export function chunkSource(sources, defines) {
  * be in use). Returns the next free texture unit.
  * @param {WebGL2RenderingContext} gl @param {WebGLProgram} program @param {Record<string, any>} values
  * @param {WeakMap<WebGLProgram, Record<string, WebGLUniformLocation | null>>} cache @param {number} firstUnit
- * @param {string[]} [textures] the sampler uniforms, in unit order
+ * @param {string[]} textures the sampler uniforms, in unit order
  */
-export function bindChunkUniforms(gl, program, values, cache, firstUnit, textures = CHUNK_TEXTURES) {
+export function bindChunkUniforms(gl, program, values, cache, firstUnit, textures) {
   let locs = cache.get(program);
   if (!locs) {
-    locs = {};
-    for (const n of [...Object.keys(FRAME_UNIFORMS), ...textures]) locs[n] = gl.getUniformLocation(program, n);
+    locs = frameLocations(gl, program, textures);
     cache.set(program, locs);
   }
   let unit = firstUnit;

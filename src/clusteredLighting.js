@@ -1,40 +1,31 @@
-// createClusteredLighting: the public object. It owns the light store and the four passes,
-// runs them in update() with no readback and no wait, and hands the forward shader its GLSL
-// chunk and uniforms.
+// createClusteredLighting: the public object and its lifetime. It builds the GPU pipeline and
+// the light store (and rebuilds them after a context loss), runs one frame per update() with no
+// readback and no wait (src/frame.js prepares it, passes/pipeline.js runs it), and hands the
+// forward shader its GLSL chunk and uniforms.
 
-import { mat4 } from 'gl-matrix';
 import * as twgl from 'twgl.js';
+import { StateError } from '../gl/errors.js';
+import { buildProgram } from '../gl/program.js';
+import { baseState, restoreState, saveState } from '../gl/state.js';
+import { createTracker } from '../gl/tracker.js';
+import { emptyFrameUniforms } from '../glsl/frameUniforms.js';
 import { sources } from '../glsl/manifest.js';
+import { computeLayout, memoryOf } from '../passes/layout.js';
+import { createPipeline } from '../passes/pipeline.js';
 import * as check from './check.js';
-import { CHUNK_TEXTURES, bindChunkUniforms, chunkSource } from './chunk.js';
-import { StateError } from './errors.js';
-import { checkCamera, fillFrame } from './frame.js';
-import { baseState, restoreState, saveState } from './gl/state.js';
-import { createTracker } from './gl/tracker.js';
-import { emptyFrameUniforms } from './gl/uniforms.js';
-import { buildProgram } from './gl/program.js';
-import { checkGpuLights, copyGpuLights } from './gpuLights.js';
-import { createForwardProgram } from './forwardProgram.js';
+import { bindChunkUniforms, chunkSource, chunkTextures, chunkTextureValues } from './chunk.js';
 import { watchContext } from './contextLoss.js';
-import { makeGrid } from './grid.js';
-import { BOUNDS_FLOATS, computeLayout, memoryOf } from './layout.js';
-import { parseOptions } from './options.js';
-import { createLightStore } from './lightStore.js';
-import { createPipeline } from './pipeline.js';
+import { cpuLists } from './cpuCulling.js';
 import { debugReadback } from './debugReadback.js';
 import { createDepthPrepass } from './depthPrepass.js';
-import { viewLights } from './reference.js';
+import { createForwardProgram } from './forwardProgram.js';
+import { checkCamera, prepareFrame, sameKey } from './frame.js';
+import { createLightSource } from './lightSource.js';
+import { createLightStore } from './lightStore.js';
+import { parseOptions } from './options.js';
+import { viewLights } from './reference/culler.js';
 
-/**
- * Camera of one frame. near/far are read from a standard perspective matrix when omitted; pass
- * them for infinite-far or reversed-depth projections (far is then the slicing distance: depths
- * beyond it share the last slice, nothing is culled by it).
- * @typedef {object} Camera
- * @property {ArrayLike<number>} view world-to-view matrix (rigid), column-major
- * @property {ArrayLike<number>} projection perspective projection, column-major, clip w = -z_view
- * @property {number} [near]
- * @property {number} [far]
- */
+/** @typedef {import('./frame.js').Camera} Camera */
 
 /** @param {unknown} gl */
 function isWebGL2(gl) {
@@ -53,24 +44,24 @@ export function createClusteredLighting(gl, options) {
   const maxTf = gl.getParameter(gl.MAX_TRANSFORM_FEEDBACK_INTERLEAVED_COMPONENTS);
   const maxTex = gl.getParameter(gl.MAX_TEXTURE_SIZE);
   const o = parseOptions(options, maxTf);
-  const { maxLights, tileSize, slices, capacity, occupancy, checkErrors, gpuTimers, depthCulling } = o;
-  const wanted = o.maskFormat;
+  const { maxLights, tileSize, slices, capacity, occupancy, depthCulling } = o;
   let culling = o.culling, lodPixels = o.lodPixels;
 
-  const res = createTracker(gl);
-  const u = emptyFrameUniforms();
+  const tracker = createTracker(gl);
+  const uniforms = emptyFrameUniforms();
   const programCache = new WeakMap();
   /** @type {ReturnType<typeof createPipeline>} */ let pipe;
-  const store = createLightStore(gl, res, maxLights);
-  const prepass = createDepthPrepass(gl, res);
+  const store = createLightStore(gl, tracker, maxLights);
+  const lights = createLightSource(gl, store, maxLights);
+  const prepass = createDepthPrepass(gl, tracker);
+  const textureNames = chunkTextures(depthCulling !== 'off');
   /** @type {unknown} */ let restoreError = null;
-  /** @type {import('./layout.js').Layout | null} */ let layout = null;
-  /** @type {{texture: WebGLTexture | null, buffer: WebGLBuffer | null, count: number} | null} */ let gpuLights = null;
+  /** @type {import('../passes/layout.js').Layout | null} */ let layout = null;
   let size = [0, 0], disposed = false, frames = 0, lastCount = 0;
-  /** @type {import('./grid.js').Grid | null} */ let grid = null;
+  /** @type {import('./reference/grid.js').Grid | null} */ let grid = null;
   /** @type {Uint32Array | null} */ let cpuRecordWords = null; // the last frame's records in 'cpu' mode
-  // "Nothing changed, nothing done": the inputs of the last frame that ran the passes, and
-  // whether anything outside them (resize, restore, mode, GPU lights) invalidated its results.
+  // "Nothing changed, nothing done": the key of the last frame that ran the passes, and whether
+  // anything outside it (resize, restore, mode, GPU lights) invalidated its results.
   /** @type {number[] | null} */ let lastKey = null;
   let stale = true, skipped = 0;
   /** What the scene of the last update() needs from the forward shader (its variant). */
@@ -81,15 +72,15 @@ export function createClusteredLighting(gl, options) {
     const snap = saveState(gl, true); // creation: exact restore, a one-time cost
     try {
       baseState(gl);
-      pipe = createPipeline(gl, res, { wanted, capacity, occupancy, maxLights, checkErrors, gpuTimers, depthCulling });
+      pipe = createPipeline(gl, tracker, { wanted: o.maskFormat, capacity, occupancy, maxLights, checkErrors: o.checkErrors, gpuTimers: o.gpuTimers, depthCulling });
       store.allocate(); // (re)uploads every light from the CPU copy at the next update()
       if (layout) pipe.resize(layout);
       stale = true;
     } catch (e) {
-      res.disposeAll();
+      tracker.disposeAll();
       throw e;
     } finally {
-      restoreState(gl, snap, res.released);
+      restoreState(gl, snap, tracker.released);
     }
   }
 
@@ -103,17 +94,9 @@ export function createClusteredLighting(gl, options) {
     if (restoreError) throw restoreError;
   }
 
-  /** The texture the passes read lights from this frame (uploads or GPU-copies what changed). */
-  function lightTexture() {
-    if (!gpuLights) { store.upload(); return /** @type {WebGLTexture} */ (store.texture); }
-    if (gpuLights.texture) return gpuLights.texture;
-    copyGpuLights(gl, /** @type {WebGLBuffer} */ (gpuLights.buffer), gpuLights.count, /** @type {WebGLTexture} */ (store.texture));
-    return /** @type {WebGLTexture} */ (store.texture);
-  }
-
   build();
   const unwatch = watchContext(gl, {
-    lost() { res.forget(); gpuLights = null; }, // the application's GPU lights died with the context
+    lost() { tracker.forget(); lights.forget(); },
     restored() {
       try { build(); } catch (e) { restoreError = e; }
     },
@@ -129,7 +112,7 @@ export function createClusteredLighting(gl, options) {
     /** 'gpu' or 'cpu' (see the culling option). */
     get culling() { return culling; },
     /** Lights currently shaded (indices 0 .. lightCount-1). */
-    get lightCount() { return gpuLights ? gpuLights.count : store.count; },
+    get lightCount() { return lights.count; },
     set lightCount(n) { api.setLightCount(n); },
 
     /** @param {number} n lights 0..n-1 are shaded */
@@ -144,12 +127,12 @@ export function createClusteredLighting(gl, options) {
     /**
      * Set lights start.. from an array and, when start is 0, make their number the light count.
      * All are checked before any is written.
-     * @param {import('./lights.js').LightSpec[]} lights @param {number} [start]
+     * @param {import('./lights.js').LightSpec[]} list @param {number} [start]
      */
-    setLights(lights, start = 0) {
+    setLights(list, start = 0) {
       alive();
-      store.set(start, lights);
-      if (start === 0) store.setCount(lights.length);
+      store.set(start, list);
+      if (start === 0) store.setCount(list.length);
     },
 
     /** @param {number} i @returns {import('./lights.js').LightSpec | null} */
@@ -169,24 +152,23 @@ export function createClusteredLighting(gl, options) {
     setCulling(mode) {
       alive();
       const m = check.oneOf('culling', mode, /** @type {const} */ (['gpu', 'cpu']));
-      if (m === 'cpu' && gpuLights) throw new StateError('culling="cpu" needs the lights on the CPU; call useGpuLights(null) first');
+      if (m === 'cpu' && lights.gpu) throw new StateError('culling="cpu" needs the lights on the CPU; call useGpuLights(null) first');
       if (m !== culling) stale = true;
       culling = m;
     },
 
     /**
      * Lights that live on the GPU: a texture in the store layout (README "GPU lights"), or a
-     * buffer of 12 floats per light copied GPU-side into the store each update. null: back to
-     * the CPU store. No per-light CPU work happens in either case. A buffer must hold count
-     * lights (checked); a texture gets NEAREST min/mag filters set (texelFetch reads zeros from
-     * an incomplete texture). After a context loss, hand them over again.
+     * buffer of LIGHT_FLOATS floats per light copied GPU-side into the store each update. null:
+     * back to the CPU store. No per-light CPU work happens in either case. A buffer must hold
+     * count lights (checked); a texture gets NEAREST min/mag filters set (texelFetch reads zeros
+     * from an incomplete texture). After a context loss, hand them over again.
      * @param {{texture?: WebGLTexture, buffer?: WebGLBuffer, count: number} | null} src
      */
     useGpuLights(src) {
       alive();
-      if (src === null) { gpuLights = null; store.markAll(); return; }
-      if (culling === 'cpu') throw new StateError('useGpuLights: culling is "cpu", which needs the lights on the CPU; setCulling("gpu") first');
-      gpuLights = checkGpuLights(gl, src, maxLights);
+      if (src !== null && culling === 'cpu') throw new StateError('useGpuLights: culling is "cpu", which needs the lights on the CPU; setCulling("gpu") first');
+      lights.use(src);
     },
 
     /**
@@ -207,16 +189,16 @@ export function createClusteredLighting(gl, options) {
       check.int('width', width, 1, maxTex);
       check.int('height', height, 1, maxTex);
       if (layout && size[0] === width && size[1] === height) return; // unchanged: nothing to do
-      const L = layoutFor(width, height); // throws before anything changes
-      layout = L;
+      const next = layoutFor(width, height); // throws before anything changes
+      layout = next;
       size = [width, height];
       if (gl.isContextLost()) return;
       const snap = saveState(gl, o.preserveAll);
       try {
         stale = true;
-        pipe.resize(L);
+        pipe.resize(next);
       } finally {
-        restoreState(gl, snap, res.released);
+        restoreState(gl, snap, tracker.released);
       }
     },
 
@@ -228,8 +210,7 @@ export function createClusteredLighting(gl, options) {
      */
     update(camera) {
       alive();
-      const { view, projection, near, far, depth } = checkCamera(camera);
-      if (depth && depthCulling === 'off') throw new TypeError('camera.depth: create with depthCulling "behind" or "range" to use the scene depth');
+      const cam = checkCamera(camera, depthCulling);
       if (!layout) {
         if (!(gl.drawingBufferWidth > 0 && gl.drawingBufferHeight > 0)) {
           throw new RangeError(`update: no resize() yet and the drawing buffer is ${gl.drawingBufferWidth}x${gl.drawingBufferHeight} ` +
@@ -237,19 +218,17 @@ export function createClusteredLighting(gl, options) {
         }
         api.resize(gl.drawingBufferWidth, gl.drawingBufferHeight);
       }
-      const L = /** @type {import('./layout.js').Layout} */ (layout);
-      const g = makeGrid({ width: size[0], height: size[1], tileSize, slices, near, far, sliceNear: o.sliceNear, projection, lodPixels });
-      const rel = mat4.translate(new Float64Array(16), /** @type {any} */ (view), /** @type {any} */ (store.origin));
-      const count = api.lightCount;
-      features = { spots: gpuLights ? true : store.hasSpots(), overflow: count > capacity };
-      fillFrame(u, g, L, rel, count);
-      grid = g;
+      const count = lights.count;
+      const p = prepareFrame({
+        camera: cam, size, layout: /** @type {import('../passes/layout.js').Layout} */ (layout), tileSize, slices, sliceNear: o.sliceNear,
+        lodPixels, origin: store.origin, count, spots: lights.spots, capacity, cpu: culling === 'cpu', uniforms,
+      });
+      features = p.features;
+      grid = p.grid;
       lastCount = count;
       frames++;
-      // Same camera, grid, lights and mode as the last frame: its lists are still right.
-      // (GPU-resident lights and a depth texture may have changed without us knowing: they always run.)
-      const key = [...u.clGrid, ...u.clScreen, ...u.clSlicing, ...u.clProj, ...u.clView, ...u.clCounts, culling === 'cpu' ? 1 : 0];
-      if (!stale && !gpuLights && !depth && !store.dirty && lastKey && key.every((v, i) => v === /** @type {number[]} */ (lastKey)[i])) {
+      // GPU-resident lights and a depth texture may have changed without us knowing: they always run.
+      if (!stale && !lights.changed && !cam.depth && sameKey(lastKey, p.key)) {
         skipped++;
         return;
       }
@@ -261,15 +240,17 @@ export function createClusteredLighting(gl, options) {
         gl.activeTexture(gl.TEXTURE0);
         if (culling === 'cpu') {
           store.upload(); // the forward pass still reads the light store
-          cpuRecordWords = pipe.runCpu(u, g, viewLights(rel, store.data, count), capacity).records;
+          const made = cpuLists(p.grid, /** @type {any} */ (layout), viewLights(p.view, store.data, count), capacity, pipe.mask);
+          pipe.runCpu(p.frame, made);
+          cpuRecordWords = made.records;
         } else {
           cpuRecordWords = null;
-          pipe.run(u, g.clusterCount, lightTexture, count, depth, projection);
+          pipe.run(p.frame, lights);
         }
-        lastKey = key;
+        lastKey = p.key;
         stale = false;
       } finally {
-        restoreState(gl, snap, res.released);
+        restoreState(gl, snap, tracker.released);
       }
     },
 
@@ -284,11 +265,7 @@ export function createClusteredLighting(gl, options) {
      * Valid after update(); read it again after every update() (textures change on resize).
      */
     get uniforms() {
-      return {
-        ...u, clLights: gpuLights && gpuLights.texture ? gpuLights.texture : store.texture,
-        clRecords: pipe.records, clTileMask: pipe.tileMask, clSliceMask: pipe.sliceMask,
-        clTileOcc: pipe.tileOcc, clSliceOcc: pipe.sliceOcc, ...(depthCulling !== 'off' ? { clSlicingTex: pipe.slicing } : {}),
-      };
+      return { ...uniforms, ...chunkTextureValues(textureNames, pipe, lights.texture()) };
     },
 
     /**
@@ -298,22 +275,22 @@ export function createClusteredLighting(gl, options) {
     setUniforms(programInfo) { alive(); twgl.setUniforms(programInfo, api.uniforms); },
 
     /**
-     * Without twgl: bind the chunk's 6 textures to units firstUnit.. and set its uniforms on the
-     * program in use. Returns the next free unit.
+     * Without twgl: bind the chunk's textures (textureUniforms, in that order) to units
+     * firstUnit.. and set its uniforms on the program in use. Returns the next free unit.
      * @param {WebGLProgram} program @param {number} [firstUnit]
      */
     bindUniforms(program, firstUnit = 0) {
       alive();
-      return bindChunkUniforms(gl, program, api.uniforms, programCache, firstUnit, api.textureUniforms);
+      return bindChunkUniforms(gl, program, api.uniforms, programCache, firstUnit, textureNames);
     },
 
     /** GLSL ES 3.00 forward chunk for this configuration (paste after #version and precision). */
     get glsl() { return chunkSource(sources, pipe.defines); },
 
     /** Names of the chunk's sampler uniforms (for applications that assign units themselves). */
-    textureUniforms: depthCulling !== 'off' ? [...CHUNK_TEXTURES, 'clSlicingTex'] : CHUNK_TEXTURES,
+    textureUniforms: textureNames,
 
-    ...debugReadback(gl, res, () => ({ pipe, grid, layout, capacity, culling, frame: frames, lightCount: lastCount, cpuRecordWords }), alive),
+    ...debugReadback(gl, tracker, () => ({ pipe, grid, layout, capacity, culling, frame: frames, lightCount: lastCount, cpuRecordWords }), alive),
 
     /**
      * Run a depth pre-pass into the module's own depth texture (the shaded viewport's size):
@@ -371,11 +348,11 @@ export function createClusteredLighting(gl, options) {
         grid: layout ? { tilesX: layout.tilesX, tilesY: layout.tilesY, slices, tileSize, clusters: layout.clusters } : null,
         memory: layout ? memoryOf(layout, pipe.mask, occupancy) : null,
         limits: { MAX_TEXTURE_SIZE: maxTex, MAX_TRANSFORM_FEEDBACK_INTERLEAVED_COMPONENTS: maxTf },
-        liveObjects: res.live(),
+        liveObjects: tracker.live(),
       };
     },
 
-    /** The packed CPU copy of the store (12 floats per light), for references and tests. */
+    /** The packed CPU copy of the store (LIGHT_FLOATS floats per light), for references and tests. */
     get packedLights() { return store.data; },
 
     /** Delete every GL object this created. Idempotent. */
@@ -383,7 +360,7 @@ export function createClusteredLighting(gl, options) {
       if (disposed) return;
       disposed = true;
       unwatch();
-      res.disposeAll();
+      tracker.disposeAll();
     },
   };
 

@@ -1,20 +1,21 @@
 // The "cpu" culling mode, the classic approach kept for comparison: the float64 reference culler
-// builds every cluster's record on the CPU each frame and uploads it. Shading is unchanged (the
-// same records texture, the same chunk). When a cluster overflows its record, the CPU also
-// builds the tile and slice masks the shader's fallback walks, so no light is dropped here either.
+// builds every cluster's record on the CPU each frame and the pipeline uploads it. Shading is
+// unchanged (the same records texture, the same chunk). When a cluster overflows its record, the
+// CPU also builds the tile and slice masks the shader's fallback walks, so no light is dropped.
 
-import { lightBounds, lightMeetsCluster, sphereMeetsCone, tileCone } from './bounds.js';
-import { clusterIndex } from './grid.js';
+import { writeRecordIndex } from '../passes/layout.js';
+import { lightBounds, lightMeetsCluster, sphereMeetsCone, tileCone } from './reference/bounds.js';
+import { clusterIndex } from './reference/grid.js';
 
 /**
- * Records in the GPU layout (glsl/compact.vert), rows padded to the records texture width.
- * @param {import('./grid.js').Grid} g @param {import('./layout.js').Layout} L
- * @param {import('./bounds.js').ViewLight[]} lights @param {number} capacity
+ * Records in the GPU layout (glsl/records.glsl), rows padded to the records texture width.
+ * @param {import('./reference/grid.js').Grid} g @param {import('../passes/layout.js').Layout} layout
+ * @param {import('./reference/bounds.js').ViewLight[]} lights @param {number} capacity
  */
-export function cpuRecords(g, L, lights, capacity) {
-  const stride = L.recordTexels * 4;
-  const rows = Math.ceil(g.clusterCount / L.recordsPerRow);
-  const records = new Uint32Array(L.recordWidth * rows * 4);
+export function cpuRecords(g, layout, lights, capacity) {
+  const stride = layout.recordTexels * 4;
+  const rows = Math.ceil(g.clusterCount / layout.recordsPerRow);
+  const records = new Uint32Array(layout.recordWidth * rows * 4);
   /** @type {(ReturnType<typeof tileCone> | undefined)[]} */ const cones = [];
   lights.forEach((l, i) => {
     const b = lightBounds(g, l);
@@ -25,7 +26,7 @@ export function cpuRecords(g, L, lights, capacity) {
       for (let s = b.s0; s <= b.s1; s++) {
         if (!lightMeetsCluster(g, tx, ty, s, l)) continue;
         const o = clusterIndex(g, tx, ty, s) * stride, k = records[o];
-        if (k < capacity) records[o + 1 + (k >> 1)] |= i << (16 * (k & 1));
+        if (k < capacity) writeRecordIndex(records, o, k, i);
         records[o] = k + 1;
       }
     }
@@ -37,13 +38,13 @@ export function cpuRecords(g, L, lights, capacity) {
 
 /**
  * Tile and slice mask atlases as the lightRaster pass would draw them.
- * @param {import('./grid.js').Grid} g @param {import('./layout.js').Layout} L
- * @param {import('./bounds.js').ViewLight[]} lights @param {import('./layout.js').MaskFormatInfo} mask
+ * @param {import('./reference/grid.js').Grid} g @param {import('../passes/layout.js').Layout} layout
+ * @param {import('./reference/bounds.js').ViewLight[]} lights @param {import('../passes/layout.js').MaskFormatInfo} mask
  */
-export function cpuMasks(g, L, lights, mask) {
+export function cpuMasks(g, layout, lights, mask) {
   /** @param {{width: number, height: number}} a */
   const make = (a) => (mask.float ? new Float32Array(a.width * a.height * 4) : new Uint8Array(a.width * a.height * 4));
-  const tile = make(L.tileMask), slice = make(L.sliceMask);
+  const tile = make(layout.tileMask), slice = make(layout.sliceMask);
   /** @type {(ReturnType<typeof tileCone> | undefined)[]} */ const cones = [];
   /** @param {Float32Array | Uint8Array} arr @param {{perRow: number, width: number}} a @param {number} bw @param {number} bh @param {number} w @param {number} x @param {number} y @param {number} ch @param {number} bit */
   const set = (arr, a, bw, bh, w, x, y, ch, bit) => {
@@ -54,12 +55,23 @@ export function cpuMasks(g, L, lights, mask) {
   lights.forEach((l, i) => {
     const b = lightBounds(g, l);
     if (!b.visible) return;
-    const w = Math.floor(i / L.bitsPerTexel), r = i - w * L.bitsPerTexel, ch = Math.floor(r / mask.bits), bit = r - ch * mask.bits;
-    for (let s = b.s0; s <= b.s1; s++) set(slice, L.sliceMask, L.slices, 1, w, s, 0, ch, bit);
+    const w = Math.floor(i / layout.bitsPerTexel), r = i - w * layout.bitsPerTexel, ch = Math.floor(r / mask.bits), bit = r - ch * mask.bits;
+    for (let s = b.s0; s <= b.s1; s++) set(slice, layout.sliceMask, layout.slices, 1, w, s, 0, ch, bit);
     for (let ty = b.ty0; ty <= b.ty1; ty++) for (let tx = b.tx0; tx <= b.tx1; tx++) {
       const t = tx + g.tilesX * ty;
-      if (sphereMeetsCone(cones[t] || (cones[t] = tileCone(g, tx, ty)), l)) set(tile, L.tileMask, L.tilesX, L.tilesY, w, tx, ty, ch, bit);
+      if (sphereMeetsCone(cones[t] || (cones[t] = tileCone(g, tx, ty)), l)) set(tile, layout.tileMask, layout.tilesX, layout.tilesY, w, tx, ty, ch, bit);
     }
   });
   return { tile, slice };
+}
+
+/**
+ * A frame's lists made on the CPU, as the pipeline uploads them (runCpu).
+ * @param {import('./reference/grid.js').Grid} g @param {import('../passes/layout.js').Layout} layout
+ * @param {import('./reference/bounds.js').ViewLight[]} lights @param {number} capacity @param {import('../passes/layout.js').MaskFormatInfo} mask
+ * @returns {import('../passes/pipeline.js').CpuLists}
+ */
+export function cpuLists(g, layout, lights, capacity, mask) {
+  const made = cpuRecords(g, layout, lights, capacity);
+  return { ...made, masks: made.overflowed ? cpuMasks(g, layout, lights, mask) : null };
 }

@@ -1,24 +1,24 @@
 // The depth pre-pass the module can run for depth-aware culling: a depth texture of the shaded
 // viewport's size, cleared and filled by the application's draw callback.
 
-import { restoreState, saveState } from './gl/state.js';
+import { restoreState, saveState } from '../gl/state.js';
 
 /**
- * @param {WebGL2RenderingContext} gl @param {import('./gl/tracker.js').Tracker} res
+ * @param {WebGL2RenderingContext} gl @param {import('../gl/tracker.js').Tracker} tracker
  */
-export function createDepthPrepass(gl, res) {
+export function createDepthPrepass(gl, tracker) {
   /** @type {{tex: WebGLTexture, fb: WebGLFramebuffer, w: number, h: number} | null} */ let target = null;
 
   /** @param {number} w @param {number} h */
   function ensure(w, h) {
     if (target && target.w === w && target.h === h && gl.isTexture(target.tex)) return target;
-    if (target) { res.release(target.fb); res.release(target.tex); }
-    const tex = res.texture();
+    if (target) { tracker.release(target.fb); tracker.release(target.tex); }
+    const tex = tracker.texture();
     gl.bindTexture(gl.TEXTURE_2D, tex);
     gl.texStorage2D(gl.TEXTURE_2D, 1, gl.DEPTH_COMPONENT24, w, h);
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
-    const fb = res.framebuffer();
+    const fb = tracker.framebuffer();
     gl.bindFramebuffer(gl.FRAMEBUFFER, fb);
     gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.TEXTURE_2D, tex, 0);
     gl.drawBuffers([gl.NONE]);
@@ -49,7 +49,7 @@ export function createDepthPrepass(gl, res) {
         draw(gl);
         return { texture: t.tex, clearDepth: reversed ? 0 : 1, zeroToOne: false };
       } finally {
-        restoreState(gl, snap, res.released);
+        restoreState(gl, snap, tracker.released);
         gl.depthFunc(depthFunc);
         gl.clearDepth(clear);
         gl.depthMask(mask);

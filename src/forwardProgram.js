@@ -5,8 +5,8 @@
 // used as soon as it is ready. Until then, or if it fails to build, the general one serves.
 
 import * as twgl from 'twgl.js';
-import { finishProgram, programSettled, startProgram } from './gl/program.js';
-import { createTracker } from './gl/tracker.js';
+import { finishProgram, programSettled, startProgram } from '../gl/program.js';
+import { createTracker } from '../gl/tracker.js';
 
 /** @typedef {{spots: boolean, overflow: boolean}} Features */
 
@@ -17,9 +17,9 @@ import { createTracker } from './gl/tracker.js';
  */
 export function createForwardProgram(gl, o) {
   const ext = gl.getExtension('KHR_parallel_shader_compile');
-  const res = createTracker(gl); // the variants' programs: deleted by dispose()
+  const tracker = createTracker(gl); // the variants' programs: deleted by dispose()
   const own = { [`${o.name}.vert`]: o.vs, [`${o.name}.frag`]: o.fs };
-  /** @type {Map<string, {features: Features, pending: import('./gl/program.js').PendingProgram, program: WebGLProgram | null, error: unknown, info: twgl.ProgramInfo | null}>} */
+  /** @type {Map<string, {features: Features, pending: import('../gl/program.js').PendingProgram, program: WebGLProgram | null, error: unknown, info: twgl.ProgramInfo | null}>} */
   const variants = new Map();
 
   /** @param {Features} f */
@@ -27,7 +27,7 @@ export function createForwardProgram(gl, o) {
     const key = `${+f.spots}${+f.overflow}`;
     let v = variants.get(key);
     if (!v) {
-      const pending = startProgram(gl, res, {
+      const pending = startProgram(gl, tracker, {
         pass: o.name, vert: `${o.name}.vert`, frag: `${o.name}.frag`, sources: { ...o.sources, ...own },
         defines: { ...o.defines, CL_SPOTS: f.spots, CL_OVERFLOW: f.overflow },
       });
@@ -35,15 +35,15 @@ export function createForwardProgram(gl, o) {
       variants.set(key, v);
     }
     if (!v.program && !v.error && programSettled(gl, v.pending, ext)) {
-      try { v.program = finishProgram(gl, res, v.pending); } catch (e) { v.error = e; }
+      try { v.program = finishProgram(gl, tracker, v.pending); } catch (e) { v.error = e; }
     }
     return v;
   }
 
   const general = variant({ spots: true, overflow: true });
-  if (general.error) { res.disposeAll(); throw general.error; }
+  if (general.error) { tracker.disposeAll(); throw general.error; }
   if (!general.program) { // parallel compile still running: the first frame has to wait for it
-    try { general.program = finishProgram(gl, res, general.pending); } catch (e) { res.disposeAll(); throw e; }
+    try { general.program = finishProgram(gl, tracker, general.pending); } catch (e) { tracker.disposeAll(); throw e; }
   }
 
   /** The variant to draw with now: the lean one once ready, else the general one. */
@@ -65,6 +65,6 @@ export function createForwardProgram(gl, o) {
     /** Variants that failed to build (the general one then serves instead). */
     get errors() { return [...variants.values()].filter((v) => v.error).map((v) => v.error); },
     /** Delete every variant's program. */
-    dispose() { res.disposeAll(); variants.clear(); },
+    dispose() { tracker.disposeAll(); variants.clear(); },
   };
 }

@@ -1,16 +1,35 @@
-// One frame's inputs: the camera, checked, and the uniform values filled once per update() from
-// the grid, the layout and the light count.
+// One frame's preparation, CPU side: the camera checked, the grid made from the viewport and
+// the camera, the frame uniforms filled, the change key that lets an unchanged frame skip every
+// pass, and the features the forward shader's variant needs. No GL call happens here.
 
+import { mat4 } from 'gl-matrix';
 import * as check from './check.js';
-import { nearFarFromProjection, projectionParams } from './grid.js';
+import { makeGrid, nearFarFromProjection, projectionParams } from './reference/grid.js';
+
+/**
+ * Camera of one frame. near/far are read from a standard perspective matrix when omitted; pass
+ * them for infinite-far or reversed-depth projections (far is then the slicing distance: depths
+ * beyond it share the last slice, nothing is culled by it).
+ * @typedef {object} Camera
+ * @property {ArrayLike<number>} view world-to-view matrix (rigid), column-major
+ * @property {ArrayLike<number>} projection perspective projection, column-major, clip w = -z_view
+ * @property {number} [near]
+ * @property {number} [far]
+ * @property {{texture: WebGLTexture, clearDepth?: number, zeroToOne?: boolean} | null} [depth] the shaded
+ *   viewport's depth (with depthCulling): its texture, the value it was cleared to, and whether it holds z_ndc in [0, 1]
+ */
+
+/**
+ * @typedef {{view: ArrayLike<number>, projection: ArrayLike<number>, near: number, far: number,
+ *            depth: import('../passes/depthBounds.js').DepthInput | null}} CheckedCamera
+ */
 
 /**
  * Check an update() camera; near/far come from the matrix where it is a standard perspective.
- * @param {unknown} camera
- * @returns {{view: ArrayLike<number>, projection: ArrayLike<number>, near: number, far: number,
- *            depth: import('../passes/depthBounds.js').DepthInput | null}}
+ * @param {unknown} camera @param {'off' | 'behind' | 'range'} depthCulling
+ * @returns {CheckedCamera}
  */
-export function checkCamera(camera) {
+export function checkCamera(camera, depthCulling) {
   /** @type {{view?: unknown, projection?: unknown, near?: number, far?: number, depth?: unknown}} */
   const c = check.options('update camera', camera, { view: undefined, projection: undefined, near: undefined, far: undefined, depth: undefined });
   const view = check.vec('camera.view', c.view, 16);
@@ -29,24 +48,52 @@ export function checkCamera(camera) {
     if (!(depth.texture instanceof WebGLTexture)) throw new TypeError(`camera.depth.texture=${check.show(depth.texture)}, must be a WebGLTexture (depth of the shaded viewport)`);
     check.num('camera.depth.clearDepth', depth.clearDepth, 0, 1);
     check.bool('camera.depth.zeroToOne', depth.zeroToOne);
+    if (depthCulling === 'off') throw new TypeError('camera.depth: create with depthCulling "behind" or "range" to use the scene depth');
   }
   return { view, projection, near, far, depth };
 }
 
 /**
- * @param {import('./gl/uniforms.js').FrameUniforms} u
- * @param {import('./grid.js').Grid} g @param {import('./layout.js').Layout} L
+ * The frame uniforms (glsl/frameUniforms.js) of a grid, a layout, a view and a light count.
+ * @param {import('../glsl/frameUniforms.js').FrameUniforms} u
+ * @param {import('./reference/grid.js').Grid} g @param {import('../passes/layout.js').Layout} layout
  * @param {ArrayLike<number>} view world (relative to the origin) to view, column-major
  * @param {number} count
  */
-export function fillFrame(u, g, L, view, count) {
+function fillUniforms(u, g, layout, view, count) {
   u.clGrid.set([g.tilesX, g.tilesY, g.slices, g.tileSize]);
   u.clScreen.set([g.width, g.height, g.near, g.far]);
   u.clSlicing.set([g.sliceNear, g.sliceScale, Math.log2(g.sliceNear), 0]);
   u.clProj.set([g.proj.p00, g.proj.p11, g.proj.p02, g.proj.p12]);
+  u.clProjZ.set([g.proj.p22, g.proj.p23, 0, 0]);
   u.clView.set(view);
-  const words = Math.ceil(count / L.bitsPerTexel);
+  const words = Math.ceil(count / layout.bitsPerTexel);
   u.clCounts.set([count, words, Math.ceil(words / 32), g.lodPixels]);
-  u.clMaskLayout.set([L.tileMask.perRow, L.sliceMask.perRow, L.tileOcc.perRow, L.sliceOcc.perRow]);
-  u.clRecordLayout.set([L.recordsPerRow, 0, 0, 0]);
+  u.clMaskLayout.set([layout.tileMask.perRow, layout.sliceMask.perRow, layout.tileOcc.perRow, layout.sliceOcc.perRow]);
+  u.clRecordLayout.set([layout.recordsPerRow, 0, 0, 0]);
+}
+
+/**
+ * Prepare one update(): the grid, the uniforms (filled into `p.uniforms`), the change key and
+ * the forward shader's features.
+ * @param {{camera: CheckedCamera, size: number[], layout: import('../passes/layout.js').Layout, tileSize: number, slices: number,
+ *          sliceNear: number | null, lodPixels: number, origin: ArrayLike<number>, count: number, spots: boolean, capacity: number,
+ *          cpu: boolean, uniforms: import('../glsl/frameUniforms.js').FrameUniforms}} p
+ */
+export function prepareFrame(p) {
+  const c = p.camera;
+  const grid = makeGrid({ width: p.size[0], height: p.size[1], tileSize: p.tileSize, slices: p.slices, near: c.near, far: c.far, sliceNear: p.sliceNear, projection: c.projection, lodPixels: p.lodPixels });
+  const view = mat4.translate(new Float64Array(16), /** @type {any} */ (c.view), /** @type {any} */ (p.origin));
+  const u = p.uniforms;
+  fillUniforms(u, grid, p.layout, view, p.count);
+  // Same camera, grid, lights and mode as the last frame: its lists are still right.
+  const key = [...u.clGrid, ...u.clScreen, ...u.clSlicing, ...u.clProj, ...u.clProjZ, ...u.clView, ...u.clCounts, p.cpu ? 1 : 0];
+  /** @type {import('../passes/pipeline.js').Frame} */
+  const frame = { uniforms: u, clusters: grid.clusterCount, count: p.count, depth: c.depth };
+  return { grid, view, key, features: { spots: p.spots, overflow: p.count > p.capacity }, frame };
+}
+
+/** Are two change keys equal? @param {number[] | null} a @param {number[]} b */
+export function sameKey(a, b) {
+  return !!a && a.length === b.length && a.every((v, i) => v === b[i]);
 }

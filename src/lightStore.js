@@ -4,14 +4,14 @@
 // one comparison.
 
 import * as check from './check.js';
-import { LIGHTS_PER_ROW, LIGHT_FLOATS } from './layout.js';
+import { LIGHT_FIELD, LIGHT_FLOATS, LIGHT_TEXELS, LIGHTS_PER_ROW, SPOT_TEST } from '../passes/layout.js';
 import { checkLight, packLight } from './lights.js';
 
 /**
- * @param {WebGL2RenderingContext} gl @param {import('./gl/tracker.js').Tracker} res
+ * @param {WebGL2RenderingContext} gl @param {import('../gl/tracker.js').Tracker} tracker
  * @param {number} maxLights
  */
-export function createLightStore(gl, res, maxLights) {
+export function createLightStore(gl, tracker, maxLights) {
   const rows = Math.ceil(maxLights / LIGHTS_PER_ROW);
   const data = new Float32Array(rows * LIGHTS_PER_ROW * LIGHT_FLOATS);
   /** @type {(ReturnType<typeof checkLight> | null)[]} */
@@ -26,9 +26,9 @@ export function createLightStore(gl, res, maxLights) {
   /** @type {WebGLTexture | null} */ let texture = null;
 
   function allocate() {
-    texture = res.texture();
+    texture = tracker.texture();
     gl.bindTexture(gl.TEXTURE_2D, texture);
-    gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA32F, 3 * LIGHTS_PER_ROW, rows);
+    gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA32F, LIGHT_TEXELS * LIGHTS_PER_ROW, rows);
     for (const [k, v] of [[gl.TEXTURE_MIN_FILTER, gl.NEAREST], [gl.TEXTURE_MAG_FILTER, gl.NEAREST]]) gl.texParameteri(gl.TEXTURE_2D, k, v);
     gl.bindTexture(gl.TEXTURE_2D, null);
     markAll();
@@ -60,7 +60,7 @@ export function createLightStore(gl, res, maxLights) {
     hasSpots() {
       if (spotCache.version !== version || spotCache.count !== count) {
         let spots = false;
-        for (let i = 0; i < count && !spots; i++) spots = data[i * LIGHT_FLOATS + 7] > -1.5;
+        for (let i = 0; i < count && !spots; i++) spots = data[i * LIGHT_FLOATS + LIGHT_FIELD.cosOuter] > SPOT_TEST;
         spotCache = { version, count, spots };
       }
       return spotCache.spots;
@@ -115,7 +115,7 @@ export function createLightStore(gl, res, maxLights) {
       for (let r = 0; r < rows; r++) {
         if (hi[r] < 0) continue;
         const n = hi[r] - lo[r] + 1;
-        gl.texSubImage2D(gl.TEXTURE_2D, 0, 3 * lo[r], r, 3 * n, 1, gl.RGBA, gl.FLOAT, data,
+        gl.texSubImage2D(gl.TEXTURE_2D, 0, LIGHT_TEXELS * lo[r], r, LIGHT_TEXELS * n, 1, gl.RGBA, gl.FLOAT, data,
           (r * LIGHTS_PER_ROW + lo[r]) * LIGHT_FLOATS);
         lo[r] = LIGHTS_PER_ROW; hi[r] = -1;
         calls++;

@@ -1,7 +1,8 @@
-// Light descriptions: checking and packing into the store's GPU format (glsl/lights.glsl).
+// Light descriptions: checking, and packing into the store's GPU format (glsl/lights.glsl,
+// passes/layout.js LIGHT_TEXELS): this is the one place that writes that layout.
 
 import * as check from './check.js';
-import { LIGHT_FLOATS } from './layout.js';
+import { LIGHT_FIELD as F, LIGHT_FLOATS, POINT_MARK } from '../passes/layout.js';
 
 /**
  * A light as the application describes it. Angles follow glTF KHR_lights_punctual: half-angles
@@ -22,8 +23,7 @@ const DEFAULTS = {
   direction: [0, -1, 0], innerConeAngle: 0, outerConeAngle: Math.PI / 4,
 };
 
-/** Point lights store this in place of cos(outer); shaders test `cosOuter > -1.5`. */
-export const POINT_MARK = -2;
+export { POINT_MARK };
 
 /**
  * Check one light. Throws a TypeError/RangeError that names the light, the field and the value.
@@ -59,18 +59,14 @@ export function checkLight(i, spec) {
  */
 export function packLight(out, i, l, origin) {
   const o = i * LIGHT_FLOATS;
-  out[o] = l.position[0] - origin[0];
-  out[o + 1] = l.position[1] - origin[1];
-  out[o + 2] = l.position[2] - origin[2];
-  out[o + 3] = l.range;
-  out[o + 4] = l.color[0] * l.intensity;
-  out[o + 5] = l.color[1] * l.intensity;
-  out[o + 6] = l.color[2] * l.intensity;
-  out[o + 7] = l.type === 'spot' ? Math.cos(l.outer) : POINT_MARK;
-  out[o + 8] = l.direction[0];
-  out[o + 9] = l.direction[1];
-  out[o + 10] = l.direction[2];
-  out[o + 11] = l.type === 'spot' ? Math.cos(l.inner) : POINT_MARK;
+  for (let k = 0; k < 3; k++) {
+    out[o + F.position + k] = l.position[k] - origin[k];
+    out[o + F.radiance + k] = l.color[k] * l.intensity;
+    out[o + F.direction + k] = l.direction[k];
+  }
+  out[o + F.range] = l.range;
+  out[o + F.cosOuter] = l.type === 'spot' ? Math.cos(l.outer) : POINT_MARK;
+  out[o + F.cosInner] = l.type === 'spot' ? Math.cos(l.inner) : POINT_MARK;
 }
 
 /**
@@ -83,3 +79,28 @@ export function rangeForIntensity(intensity, eps) {
   check.num('eps', eps, 0, Infinity, { minOpen: true });
   return Math.sqrt(intensity / eps);
 }
+
+/**
+ * Pack lights into the store layout (LIGHT_FLOATS floats per light, README "Lights that live on
+ * the GPU"): the data an application uploads into its own texture or buffer for useGpuLights().
+ * Every light is checked first, so a bad one throws and nothing is written.
+ * @param {LightSpec[]} lights @param {Float32Array} [out] at least
+ *   (start + lights.length) * LIGHT_FLOATS floats; a new array when omitted
+ * @param {{start?: number, origin?: ArrayLike<number>}} [opt] first slot; origin subtracted from positions
+ * @returns {Float32Array}
+ */
+export function packLights(lights, out, opt) {
+  if (!Array.isArray(lights)) throw new TypeError(`lights=${check.show(lights)}, must be an array of light objects`);
+  const { start, origin } = check.options('packLights', opt, { start: 0, origin: [0, 0, 0] });
+  check.int('packLights start', start, 0, Number.MAX_SAFE_INTEGER);
+  const o = check.vec('packLights origin', origin, 3);
+  const checked = lights.map((l, k) => checkLight(start + k, l));
+  const need = (start + lights.length) * LIGHT_FLOATS;
+  const dst = out ?? new Float32Array(need);
+  if (!(dst instanceof Float32Array) || dst.length < need) {
+    throw new RangeError(`packLights out=${check.show(dst)}, must be a Float32Array of at least ${need} floats (${start + lights.length} lights)`);
+  }
+  checked.forEach((l, k) => packLight(dst, start + k, l, o));
+  return dst;
+}
+

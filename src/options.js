@@ -2,7 +2,7 @@
 // every value checked against its allowed range before any GL object exists.
 
 import * as check from './check.js';
-import { MAX_LIGHTS } from './layout.js';
+import { MAX_LIGHTS, maxCapacity } from '../passes/layout.js';
 
 /**
  * Options of createClusteredLighting. Unknown keys are rejected.
@@ -51,7 +51,7 @@ export function parseOptions(options, maxTf) {
     tileSize: check.int('tileSize', o.tileSize, 1, 4096),
     slices: check.int('slices', o.slices, 1, 1024),
     sliceNear: o.sliceNear,
-    capacity: check.int('maxLightsPerCluster', o.maxLightsPerCluster, 1, Math.floor(maxTf / 4) * 8 - 2),
+    capacity: check.int('maxLightsPerCluster', o.maxLightsPerCluster, 1, maxCapacity(maxTf)),
     maskFormat: check.oneOf('maskFormat', o.maskFormat, /** @type {const} */ (['auto', 'rgba8', 'float'])),
     occupancy: check.bool('occupancy', o.occupancy),
     checkErrors: check.bool('checkErrors', o.checkErrors),

@@ -3,8 +3,8 @@
 import { describe, expect, test } from 'vitest';
 import * as twgl from 'twgl.js';
 import { LIGHT_FLOATS, LIGHTS_PER_ROW, ShaderError, StateError, createClusteredLighting } from '../src/index.js';
-import { buildProgram } from '../src/gl/program.js';
-import { createTracker } from '../src/gl/tracker.js';
+import { buildProgram } from '../gl/program.js';
+import { createTracker } from '../gl/tracker.js';
 import { sources } from '../glsl/manifest.js';
 import { plazaLights, plazaMesh } from '../scenes/plaza.js';
 import { createSceneRenderer, forwardFragment } from '../scenes/renderer.js';

@@ -3,7 +3,8 @@
 // brute force (opaque, and transparent surfaces in front in "behind" mode), the lists have no
 // false negative against the reference with the same depth rules, and they get shorter.
 import { describe, expect, test } from 'vitest';
-import { compareLists, createClusteredLighting, makeGrid, referenceCull, viewLights } from '../src/index.js';
+import { createClusteredLighting } from '../src/index.js';
+import { compareLists, makeGrid, referenceCull, viewLights } from '../src/reference/index.js';
 import { plazaLights, plazaMesh } from '../scenes/plaza.js';
 import { addWall, emptyMesh } from '../scenes/geometry.js';
 import { createSceneRenderer } from '../scenes/renderer.js';

@@ -1,10 +1,8 @@
 import { describe, expect, test } from 'vitest';
 import { mat4 } from 'gl-matrix';
-import {
-  axisSlopeBounds, clusterCoords, clusterIndex, makeGrid, mulberry32, nearFarFromProjection, projectionParams,
-  sliceDepthRange, sliceOfDepth, tileOfPixel,
-} from '../src/index.js';
-import { pixelOfSlopeX, slopeOfPixelX, slopeOfPixelY, pixelOfSlopeY } from '../src/grid.js';
+import { axisSlopeBounds, clusterCoords, clusterIndex, makeGrid, nearFarFromProjection, projectionParams, sliceDepthRange, sliceOfDepth, tileOfPixel } from '../src/reference/index.js';
+import { mulberry32 } from '../scenes/random.js';
+import { pixelOfSlopeX, slopeOfPixelX, slopeOfPixelY, pixelOfSlopeY } from '../src/reference/grid.js';
 
 const proj = mat4.perspective(mat4.create(), Math.PI / 3, 16 / 9, 0.1, 200);
 const grid = (o = {}) => makeGrid({ width: 1280, height: 720, tileSize: 64, slices: 24, near: 0.1, far: 200, projection: proj, ...o });

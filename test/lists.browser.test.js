@@ -1,6 +1,7 @@
 // GPU cluster lists, read back, against the CPU reference culler's exact lists.
 import { afterAll, describe, expect, test } from 'vitest';
-import { compareLists, createClusteredLighting, makeGrid, referenceCull, viewLights } from '../src/index.js';
+import { createClusteredLighting } from '../src/index.js';
+import { compareLists, makeGrid, referenceCull, viewLights } from '../src/reference/index.js';
 import { camera, makeContext } from './helpers/gpu.js';
 import { randomScene } from './helpers/scenes.js';
 

@@ -1,7 +1,8 @@
 // Light level of detail (off by default): lights narrower than lodPixels on screen are skipped.
 // The declared error: only pixels inside the footprint of a skipped light may change.
 import { expect, test } from 'vitest';
-import { axisSlopeBounds, createClusteredLighting, lightBounds, makeGrid, pixelOfSlopeX, pixelOfSlopeY, viewLights } from '../src/index.js';
+import { createClusteredLighting } from '../src/index.js';
+import { axisSlopeBounds, lightBounds, makeGrid, pixelOfSlopeX, pixelOfSlopeY, viewLights } from '../src/reference/index.js';
 import { plazaLights, plazaMesh } from '../scenes/plaza.js';
 import { createSceneRenderer } from '../scenes/renderer.js';
 import { camera, makeContext, renderPixels } from './helpers/gpu.js';

@@ -1,6 +1,7 @@
 // The "cpu" culling mode (the classic approach, kept for comparison) and the per-pass GPU timers.
 import { describe, expect, test } from 'vitest';
-import { compareLists, createClusteredLighting, referenceCull, viewLights, StateError } from '../src/index.js';
+import { createClusteredLighting, StateError } from '../src/index.js';
+import { compareLists, referenceCull, viewLights } from '../src/reference/index.js';
 import { plazaLights, plazaMesh } from '../scenes/plaza.js';
 import { createSceneRenderer } from '../scenes/renderer.js';
 import { camera, compareImages, makeContext, renderPixels } from './helpers/gpu.js';

@@ -1,5 +1,5 @@
 // Large worlds: points on a lit floor at world offsets up to 1e6, shaded on the GPU (float32)
-// and in float64 on the CPU (src/shadeReference.js). Each sample is drawn as one point carrying
+// and in float64 on the CPU (src/reference/shading.js). Each sample is drawn as one point carrying
 // its own position, so rasterizer snapping does not blur the comparison: what is left is the
 // float32 error. Without the origin option positions are float32 world coordinates; with it
 // (setOrigin + camera-relative positions) they are small. Prints both errors per offset and the
@@ -7,7 +7,9 @@
 import { expect, test } from 'vitest';
 import * as twgl from 'twgl.js';
 import { mat4, vec4 } from 'gl-matrix';
-import { checkLight, createClusteredLighting, mulberry32, shadeAll64 } from '../src/index.js';
+import { createClusteredLighting } from '../src/index.js';
+import { checkLight, shadeAll64 } from '../src/reference/index.js';
+import { mulberry32 } from '../scenes/random.js';
 import { makeContext } from './helpers/gpu.js';
 
 const W = 96, H = 64, N = 32, OFFSETS = [0, 1e2, 1e3, 1e4, 3e4, 1e5, 3e5, 1e6];

@@ -1,5 +1,5 @@
 import { describe, expect, test } from 'vitest';
-import { errorLines, numberedSource, preprocess } from '../src/gl/preprocess.js';
+import { errorLines, numberedSource, preprocess } from '../gl/preprocess.js';
 
 const sources = {
   'a.vert': '#version 300 es\n#include "lib"\nvoid main() {\n  gl_Position = f();\n}',

@@ -2,8 +2,11 @@
 // view is in that point's cluster list. Checked by sampling points, in float64.
 import { describe, expect, test } from 'vitest';
 import { mat4 } from 'gl-matrix';
-import { LIGHT_FLOATS, checkLight, clusterIndex, makeGrid, mulberry32, packLight, referenceCull, sliceOfDepth, slopeOfPixelX, spotSphere, tileOfPixel, viewLights } from '../src/index.js';
-import { slopeOfPixelY } from '../src/grid.js';
+import { LIGHT_FLOATS } from '../src/index.js';
+import { checkLight, clusterIndex, makeGrid, referenceCull, sliceOfDepth, slopeOfPixelX, spotSphere, tileOfPixel, viewLights } from '../src/reference/index.js';
+import { mulberry32 } from '../scenes/random.js';
+import { packLight } from '../src/lights.js';
+import { slopeOfPixelY } from '../src/reference/grid.js';
 import { randomScene } from './helpers/scenes.js';
 
 /** Does light i (packed, world space) reach world point p with a non-zero contribution? */

@@ -1,6 +1,7 @@
 import { expect, test } from 'vitest';
 import { mat4 } from 'gl-matrix';
-import { createClusteredLighting, makeGrid, viewLights, referenceCull, compareLists } from '../src/index.js';
+import { createClusteredLighting } from '../src/index.js';
+import { makeGrid, viewLights, referenceCull, compareLists } from '../src/reference/index.js';
 
 test('smoke', async () => {
   const canvas = document.createElement('canvas');

@@ -2,7 +2,9 @@
 // moving; the canvas resized), with a brute-force comparison and a reference-list check every
 // 100 frames. Zero mismatches, a constant number of live GL objects, a bounded JS heap.
 import { expect, test } from 'vitest';
-import { compareLists, createClusteredLighting, mulberry32, referenceCull, viewLights } from '../src/index.js';
+import { createClusteredLighting } from '../src/index.js';
+import { compareLists, referenceCull, viewLights } from '../src/reference/index.js';
+import { mulberry32 } from '../scenes/random.js';
 import { plazaMesh } from '../scenes/plaza.js';
 import { createSceneRenderer } from '../scenes/renderer.js';
 import { camera, compareImages, makeContext, renderPixels } from './helpers/gpu.js';

@@ -4,7 +4,8 @@
 // negatives against the reference, every fragment's cluster inside the grid, bounds finite.
 import { describe, expect, test } from 'vitest';
 import { mat4 } from 'gl-matrix';
-import { compareLists, createClusteredLighting, referenceCull, sliceDepthRange, viewLights } from '../src/index.js';
+import { createClusteredLighting } from '../src/index.js';
+import { compareLists, referenceCull, sliceDepthRange, viewLights } from '../src/reference/index.js';
 import { plazaLights, plazaMesh } from '../scenes/plaza.js';
 import { addGround, addWall, emptyMesh } from '../scenes/geometry.js';
 import { makeContext } from './helpers/gpu.js';

@@ -1,8 +1,9 @@
 // Bad input gets a named error that states the bad value and what is allowed.
 import { describe, expect, test } from 'vitest';
-import { checkLight, createClusteredLighting, makeGrid, rangeForIntensity } from '../src/index.js';
+import { createClusteredLighting, rangeForIntensity } from '../src/index.js';
+import { checkLight, makeGrid } from '../src/reference/index.js';
 import * as check from '../src/check.js';
-import { computeLayout } from '../src/layout.js';
+import { computeLayout } from '../passes/layout.js';
 import { mat4 } from 'gl-matrix';
 
 describe('lights', () => {

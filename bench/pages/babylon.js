@@ -1,4 +1,4 @@
-// Bench page: Babylon.js 9 ClusteredLightContainer (WebGL2), configured per bench/plaza.md:
+// Bench page: Babylon.js 9 ClusteredLightContainer (WebGL2), configured per docs/plaza.md:
 // PBR material with glTF light falloff (the same windowed inverse square as ours), linear output,
 // lights created outside the scene and added to the container, vertical tiles shrunk so the
 // tile mask (horizontalTiles x verticalTiles x ceil(N / 23) texels) fits MAX_TEXTURE_SIZE.
@@ -27,7 +27,7 @@ async function setup(canvas, def) {
   // Its light data texture is 5 x (batches * 23) texels: beyond MAX_TEXTURE_SIZE texImage2D fails.
   if (batches * batch > maxTex) { engine.dispose(); throw new Error(`not supported: ${def.lights.length} lights need a 5 x ${batches * batch} light data texture, MAX_TEXTURE_SIZE is ${maxTex}`); }
   const scene = new Scene(engine);
-  scene.useRightHandedSystem = true; // +X to the right, as in the other engines (bench/plaza.md)
+  scene.useRightHandedSystem = true; // +X to the right, as in the other engines (docs/plaza.md)
   scene.clearColor = new Color4(0, 0, 0, 1);
   scene.ambientColor = new Color3(0, 0, 0);
   scene.imageProcessingConfiguration.applyByPostProcess = true; // no post-process: linear, no tone mapping
@@ -52,7 +52,7 @@ async function setup(canvas, def) {
   const verticalTiles = Math.min(64, Math.floor(maxTex / batches));
   container.verticalTiles = verticalTiles;
   for (const [i, l] of def.lights.entries()) {
-    // dontAddToScene: thousands of scene lights first cost tens of seconds of setup (bench/plaza.md)
+    // dontAddToScene: thousands of scene lights first cost tens of seconds of setup (docs/plaza.md)
     const p = new PointLight(`l${i}`, new Vector3(...l.position), scene, true);
     p.diffuse = new Color3(...l.color); p.specular = new Color3(...l.color);
     p.intensity = l.intensity; p.range = l.range;

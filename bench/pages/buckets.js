@@ -4,14 +4,16 @@
 // the bucket. It only prunes lights that cannot reach; the reach test itself stays the shader's
 // (probes.js). A check mode runs the full loop as well and compares (the test does).
 
+import { LIGHT_FLOATS } from 'webgl-clustered-lights';
+
 /**
- * @param {Float32Array} packed the light store's CPU copy (12 floats per light: x, y, z, range, ...)
+ * @param {Float32Array} packed the light store's CPU copy (LIGHT_FLOATS per light: x, y, z, range, ...)
  * @param {number} count lights
  */
 export function buildBuckets(packed, count) {
   let x0 = Infinity, z0 = Infinity, x1 = -Infinity, z1 = -Infinity, maxR = 0;
   for (let i = 0; i < count; i++) {
-    const o = i * 12, r = packed[o + 3];
+    const o = i * LIGHT_FLOATS, r = packed[o + 3];
     x0 = Math.min(x0, packed[o] - r); x1 = Math.max(x1, packed[o] + r);
     z0 = Math.min(z0, packed[o + 2] - r); z1 = Math.max(z1, packed[o + 2] + r);
     maxR = Math.max(maxR, r);
@@ -22,7 +24,7 @@ export function buildBuckets(packed, count) {
   const nx = Math.max(1, Math.ceil((x1 - x0) / cell)), nz = Math.max(1, Math.ceil((z1 - z0) / cell));
   /** @type {number[][]} */ const lists = Array.from({ length: nx * nz }, () => []);
   for (let i = 0; i < count; i++) {
-    const o = i * 12, r = packed[o + 3] * 1.001 + 0.01; // 1 cm margin: float32 error at 100 m is ~4 um
+    const o = i * LIGHT_FLOATS, r = packed[o + 3] * 1.001 + 0.01; // 1 cm margin: float32 error at 100 m is ~4 um
     const a = Math.max(0, Math.floor((packed[o] - r - x0) / cell)), b = Math.min(nx - 1, Math.floor((packed[o] + r - x0) / cell));
     const c = Math.max(0, Math.floor((packed[o + 2] - r - z0) / cell)), d = Math.min(nz - 1, Math.floor((packed[o + 2] + r - z0) / cell));
     for (let z = c; z <= d; z++) for (let x = a; x <= b; x++) lists[x + nx * z].push(i);

@@ -15,7 +15,7 @@ import { sceneDef } from './scene.js';
  * @property {() => Promise<void> | void} ready waits until the engine can render (shaders compiled)
  * @property {() => void} render renders one frame to the canvas
  * @property {(dy: number) => void} moveCamera puts the camera dy metres above its place (ours.js: JITTER)
- * @property {() => number} lightsUsed lights the engine actually shades (bench/plaza.md)
+ * @property {() => number} lightsUsed lights the engine actually shades (docs/plaza.md)
  * @property {Record<string, any>} config what was configured, for the record
  * @property {() => void} dispose
  */

@@ -1,4 +1,4 @@
-// The timing protocol (DESIGN.md section 6, bench/plaza.md), interleaved frame by frame: every
+// The timing protocol (docs/benchmark.md, docs/plaza.md), interleaved frame by frame: every
 // method of a group has its own canvas and fresh WebGL context in one page, and the timed frames
 // go round-robin (A B C A B C ..., the first method rotating every cycle), so a change of load
 // on this shared machine hits all methods alike. Each frame is ended by a 1-pixel readPixels.

@@ -1,4 +1,4 @@
-// Bench page: PlayCanvas 2 clustered lighting, configured per bench/plaza.md: a 48 x 1 x 48 world
+// Bench page: PlayCanvas 2 clustered lighting, configured per docs/plaza.md: a 48 x 1 x 48 world
 // grid for this flat scene, up to 255 lights per cell, maxLights raised from its default 255
 // (PlayCanvas clamps it to MAX_TEXTURE_SIZE - 1 and ignores extra lights silently), shadows and
 // cookies off, omni lights with LIGHTFALLOFF_LINEAR, no tone mapping, no gamma. Its falloff

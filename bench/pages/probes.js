@@ -23,20 +23,9 @@ uniform float uBucketCell;
 uniform ivec2 uBucketDims;
 out vec4 outColor;
 
-// The fragment "truly" receives light i: inside its range, and inside its cone for spots (the
-// same tests, in the same float32 expressions, as clShadeLight in glsl/brdf.glsl).
-bool clReaches(vec3 p, int i) {
-  ClLight L = clFetchLight(i);
-  vec3 toL = L.position - p;
-  float d2 = dot(toL, toL);
-  if (!(d2 < L.range * L.range)) return false;
-  if (L.cosOuter > -1.5) {
-    vec3 l = toL * inversesqrt(max(d2, 1.0e-30));
-    float k = clamp((dot(-l, L.direction) - L.cosOuter) / max(L.cosInner - L.cosOuter, 1.0e-4), 0.0, 1.0);
-    if (k <= 0.0) return false;
-  }
-  return true;
-}
+// The fragment "truly" receives light i: the chunk's clReaches (inside its range, and inside its
+// cone for spots: the same float32 tests as the shading in glsl/brdf.glsl).
+bool reaches(vec3 p, int i) { return clReaches(clFetchLight(i), p); }
 
 void main() {
   ClSurface s = SCENE_SURFACE;
@@ -47,7 +36,7 @@ void main() {
     outColor = vec4(sum, first);
   } else if (uKind == 2) {
     float reach = 0.0;
-    for (int i = uFirst; i < uLast; i++) if (clReaches(vPos, i)) reach += 1.0;
+    for (int i = uFirst; i < uLast; i++) if (reaches(vPos, i)) reach += 1.0;
     outColor = vec4(0.0, reach, 0.0, first);
   } else {
     // Lights the list makes the shader evaluate, and those of them that reach: the list has no
@@ -55,12 +44,12 @@ void main() {
     float evaluated = 0.0, found = 0.0, reach = 0.0;
     for (ClCursor c = clBegin(gl_FragCoord.xy, vPos); clNext(c);) {
       evaluated += 1.0;
-      if (clReaches(vPos, c.light)) found += 1.0;
+      if (reaches(vPos, c.light)) found += 1.0;
     }
     ivec2 b = ivec2(floor((vPos.xz - uBucketOrigin) / uBucketCell));
     if (all(greaterThanEqual(b, ivec2(0))) && all(lessThan(b, uBucketDims))) {
       ivec2 sc = texelFetch(uBucketCells, b, 0).xy;
-      for (int k = sc.x; k < sc.x + sc.y; k++) if (clReaches(vPos, texelFetch(uBucketIndices, ivec2(k & 4095, k >> 12), 0).x)) reach += 1.0;
+      for (int k = sc.x; k < sc.x + sc.y; k++) if (reaches(vPos, texelFetch(uBucketIndices, ivec2(k & 4095, k >> 12), 0).x)) reach += 1.0;
     }
     outColor = vec4(evaluated, reach, found, 1.0);
   }

@@ -6,7 +6,7 @@ import { mat4 } from 'gl-matrix';
 import { INDOOR_CAMERA, indoorLights, indoorMesh } from '../../scenes/indoor.js';
 import { PLAZA_CAMERA, PLAZA_MATERIAL, plazaLights, plazaMesh } from '../../scenes/plaza.js';
 
-/** The plaza's own cut-off: intensity 1, range 4 (bench/plaza.md) is eps = 1/16. */
+/** The plaza's own cut-off: intensity 1, range 4 (docs/plaza.md) is eps = 1/16. */
 export const PLAZA_EPS = 1 / 16;
 
 /** The plaza seen from 1.6 m up at its edge, along a row of boxes: depth from 0.5 m to past the far side. */

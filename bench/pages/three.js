@@ -1,5 +1,5 @@
 // Bench page: three.js r187 WebGLRenderer with forward point lights (no clustering on WebGL2),
-// configured per bench/plaza.md: PointLight(color, intensity, range, decay 2) falls off as the
+// configured per docs/plaza.md: PointLight(color, intensity, range, decay 2) falls off as the
 // same windowed inverse square as ours; MeshStandardMaterial; linear output, no tone mapping.
 // Every light is evaluated for every pixel; above a few hundred lights the program fails to link
 // (uniform limits), which the page reports instead of a time.

@@ -1,5 +1,5 @@
 // Debug views, written against the chunk's public cursor: clBegin/clNext, the ClCursor fields
-// count, overflow, tile, slice, light, and clFetchLight.
+// count, overflow, tile, slice, light, clFetchLight and clReaches.
 //   1 heat:     lights in this fragment's cluster (c.count), overflowing clusters striped
 //   2 slices:   depth slice (c.slice), alternating colours
 //   3 overflow: the lit image in grey, clusters over capacity (c.overflow) in red
@@ -24,15 +24,6 @@ vec3 plHue(float h) {
   return 1.0 - clamp(min(k, 4.0 - k), 0.0, 1.0);
 }
 
-// Does light L reach point p (inside its range and, for a spot, its cone)?
-bool plReaches(ClLight L, vec3 p) {
-  vec3 toL = L.position - p;
-  float d2 = dot(toL, toL);
-  if (!(d2 < L.range * L.range)) return false;
-  if (L.cosOuter > -1.5 && dot(-toL * inversesqrt(max(d2, 1.0e-30)), L.direction) <= L.cosOuter) return false;
-  return true;
-}
-
 void main() {
   vec3 n = normalize(vNormal);
   if (!gl_FrontFacing) n = -n;
@@ -53,7 +44,7 @@ void main() {
     int evaluated = 0, reach = 0;
     while (clNext(c)) {
       evaluated++;
-      if (plReaches(clFetchLight(c.light), vPos)) reach++;
+      if (clReaches(clFetchLight(c.light), vPos)) reach++; // the chunk's own ground truth
     }
     if (uReachShow == 1) col = plHeat(float(evaluated) / uHeatMax) * shape;
     else if (uReachShow == 2) col = plHeat(float(reach) / uHeatMax) * shape;

@@ -9,7 +9,7 @@ uniform float uSize;       // marker diameter, metres
 out vec3 vColour;
 void main() {
   int i = gl_VertexID;
-  ivec2 p = ivec2((i % PL_LIGHTS_PER_ROW) * 3, i / PL_LIGHTS_PER_ROW);
+  ivec2 p = ivec2((i % PL_LIGHTS_PER_ROW) * PL_LIGHT_TEXELS, i / PL_LIGHTS_PER_ROW);
   vec4 a = texelFetch(clLights, p, 0);
   vec4 b = texelFetch(clLights, p + ivec2(1, 0), 0);
   gl_Position = uViewProj * vec4(a.xyz, 1.0);

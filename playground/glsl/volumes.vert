@@ -8,7 +8,7 @@ out vec3 vColour;
 const int SEG = 40;
 void main() {
   int i = gl_InstanceID;
-  ivec2 p = ivec2((i % PL_LIGHTS_PER_ROW) * 3, i / PL_LIGHTS_PER_ROW);
+  ivec2 p = ivec2((i % PL_LIGHTS_PER_ROW) * PL_LIGHT_TEXELS, i / PL_LIGHTS_PER_ROW);
   vec4 a = texelFetch(clLights, p, 0);
   vec4 b = texelFetch(clLights, p + ivec2(1, 0), 0);
   vec4 c = texelFetch(clLights, p + ivec2(2, 0), 0);
@@ -16,7 +16,7 @@ void main() {
   float ang = 6.2831853 * float(k) / float(SEG);
   vec3 pos = a.xyz;
   bool skip = false;
-  if (b.w < -1.5) {
+  if (b.w == PL_POINT_MARK) { // a point light
     vec2 cs = a.w * vec2(cos(ang), sin(ang));
     pos += circle == 0 ? vec3(cs, 0.0) : circle == 1 ? vec3(cs.x, 0.0, cs.y) : vec3(0.0, cs);
   } else {

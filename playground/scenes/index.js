@@ -2,7 +2,7 @@
 // parts (mesh + material; alpha < 1 marks a transparent part), a generator for light i from a
 // per-light random stream, its camera and clip range, and the control defaults it wants.
 
-import { mulberry32 } from 'webgl-clustered-lights';
+import { mulberry32 } from '../../scenes/random.js';
 import { glass } from './glass.js';
 import { indoor } from './indoor.js';
 import { plaza } from './plaza.js';

@@ -2,7 +2,7 @@
 // with door gaps, a ceiling, and many small warm lights (points, and a share of downward
 // spots under the ceiling). A copy of scenes/indoor.js that imports the library by name.
 
-import { mulberry32 } from 'webgl-clustered-lights';
+import { mulberry32 } from '../../scenes/random.js';
 import { addBox, addGround, emptyMesh } from '../../scenes/geometry.js';
 import { lookFrom } from './util.js';
 

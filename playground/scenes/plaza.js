@@ -1,4 +1,4 @@
-// "plaza": the benchmark's plaza (bench/plaza.md) as a city block at night: a 100 x 100 m
+// "plaza": the benchmark's plaza (docs/plaza.md) as a city block at night: a 100 x 100 m
 // ground, 12 x 12 buildings 1-5 m tall, thousands of coloured lights drifting between them.
 
 import { addBox, addGround, emptyMesh } from '../../scenes/geometry.js';

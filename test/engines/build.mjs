@@ -1,8 +1,7 @@
 // Builds the engine page (test/engines/page) into one static folder that any driver can load
 // without a dev server. The library comes from the published artifact: 'webgl-clustered-lights'
-// and every import of src/index.js (scenes/plaza.js and the test helpers import mulberry32 from
-// there) resolve to dist/webgl-clustered-lights.js, and the build fails if any other file of
-// src/, passes/ or glsl/ ends up in the bundle.
+// and 'webgl-clustered-lights/reference' resolve to dist/, and the build fails if any file of
+// src/, passes/, gl/ or glsl/ ends up in the bundle.
 import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -10,7 +9,7 @@ import { build } from 'vite';
 
 export const ROOT = fileURLToPath(new URL('../..', import.meta.url));
 export const DIST = path.join(ROOT, 'dist/webgl-clustered-lights.js');
-const SRC_INDEX = path.join(ROOT, 'src/index.js');
+const DIST_REFERENCE = path.join(ROOT, 'dist/reference.js');
 
 /** @returns {import('vite').Plugin} */
 function publishedLibrary() {
@@ -20,12 +19,12 @@ function publishedLibrary() {
     enforce: 'pre',
     resolveId(source, importer) {
       if (source === 'webgl-clustered-lights') return DIST;
-      if (importer && source.startsWith('.') && path.resolve(path.dirname(importer), source) === SRC_INDEX) return DIST;
+      if (source === 'webgl-clustered-lights/reference') return DIST_REFERENCE;
       return null;
     },
     moduleParsed(m) { modules.add(m.id); },
     buildEnd() {
-      const leaked = [...modules].filter((id) => ['src', 'passes', 'glsl'].some((d) => id.startsWith(path.join(ROOT, d) + path.sep)));
+      const leaked = [...modules].filter((id) => ['src', 'passes', 'gl', 'glsl'].some((d) => id.startsWith(path.join(ROOT, d) + path.sep)));
       if (leaked.length) this.error(`the engine page must test dist/, but the bundle holds ${leaked.map((p) => path.relative(ROOT, p)).join(', ')}`);
     },
   };

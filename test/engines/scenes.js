@@ -8,7 +8,7 @@
 // layers read the same lists), both mask formats ('float' and 'rgba8'); plus lights behind
 // the camera and across the near plane, a seeded random scene, and an odd grid.
 
-import { mulberry32 } from 'webgl-clustered-lights';
+import { mulberry32 } from '../../scenes/random.js';
 import { addBox, addGround, addWall, emptyMesh } from '../../scenes/geometry.js';
 import { plazaLights, plazaMesh, hue } from '../../scenes/plaza.js';
 import { randomScene } from '../helpers/scenes.js';

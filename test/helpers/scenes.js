@@ -2,7 +2,7 @@
 // all sizes, and the hard cases named in issue 2 (camera inside a light, lights behind the
 // camera, lights crossing the near plane, spots aimed at and away from the camera, lights far
 // outside the frustum).
-import { mulberry32 } from '../../src/index.js';
+import { mulberry32 } from '../../scenes/random.js';
 
 const norm = (v) => { const l = Math.hypot(...v); return v.map((x) => x / l); };
 const add = (a, b, s = 1) => a.map((x, i) => x + b[i] * s);

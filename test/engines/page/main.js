@@ -4,7 +4,8 @@
 // It returns measurements only; the checks and goldens live in Node (../checks.js), so no
 // engine can pass by a different rule.
 
-import { compareLists, createClusteredLighting, makeGrid, referenceCull, viewLights } from 'webgl-clustered-lights';
+import { createClusteredLighting } from 'webgl-clustered-lights';
+import { compareLists, makeGrid, referenceCull, viewLights } from 'webgl-clustered-lights/reference';
 import { createSceneRenderer } from '../../../scenes/renderer.js';
 import { camera } from '../../helpers/gpu.js';
 import { SCENES } from '../scenes.js';

@@ -2,16 +2,17 @@
 // scratch buffer, a fence, polling without blocking, then getBufferSubData once the fence has
 // signalled. Never called from update(); never stalls the frame.
 
-import { StateError } from './errors.js';
+import { StateError } from '../gl/errors.js';
+import { BOUNDS_FLOATS, BOUNDS_RECORD, readRecordIndex } from './layout.js';
 
 /**
- * @param {WebGL2RenderingContext} gl @param {import('./gl/tracker.js').Tracker} res
+ * @param {WebGL2RenderingContext} gl @param {import('../gl/tracker.js').Tracker} tracker
  * @param {WebGLBuffer} source @param {number} bytes
  * @returns {Promise<Uint32Array>}
  */
-export async function readBufferAsync(gl, res, source, bytes) {
+export async function readBufferAsync(gl, tracker, source, bytes) {
   const copyRead = gl.getParameter(gl.COPY_READ_BUFFER_BINDING), copyWrite = gl.getParameter(gl.COPY_WRITE_BUFFER_BINDING);
-  const scratch = res.buffer();
+  const scratch = tracker.buffer();
   gl.bindBuffer(gl.COPY_READ_BUFFER, source);
   gl.bindBuffer(gl.COPY_WRITE_BUFFER, scratch);
   gl.bufferData(gl.COPY_WRITE_BUFFER, bytes, gl.STREAM_READ);
@@ -36,20 +37,20 @@ export async function readBufferAsync(gl, res, source, bytes) {
     return out;
   } finally {
     if (sync) gl.deleteSync(sync);
-    res.release(scratch);
+    tracker.release(scratch);
   }
 }
 
 /**
  * Read an RGBA32UI render target, asynchronously: readPixels into a pixel-pack buffer (queued,
  * no wait), a fence, then getBufferSubData once it has signalled.
- * @param {WebGL2RenderingContext} gl @param {import('./gl/tracker.js').Tracker} res
+ * @param {WebGL2RenderingContext} gl @param {import('../gl/tracker.js').Tracker} tracker
  * @param {WebGLFramebuffer} fb @param {number} w @param {number} h
  * @returns {Promise<Uint32Array>}
  */
-export async function readTargetAsync(gl, res, fb, w, h) {
+export async function readTargetAsync(gl, tracker, fb, w, h) {
   const readFb = gl.getParameter(gl.READ_FRAMEBUFFER_BINDING), pack = gl.getParameter(gl.PIXEL_PACK_BUFFER_BINDING);
-  const pbo = res.buffer();
+  const pbo = tracker.buffer();
   gl.bindBuffer(gl.PIXEL_PACK_BUFFER, pbo);
   gl.bufferData(gl.PIXEL_PACK_BUFFER, w * h * 16, gl.STREAM_READ);
   gl.bindFramebuffer(gl.READ_FRAMEBUFFER, fb);
@@ -60,14 +61,14 @@ export async function readTargetAsync(gl, res, fb, w, h) {
   gl.bindFramebuffer(gl.READ_FRAMEBUFFER, readFb);
   gl.bindBuffer(gl.PIXEL_PACK_BUFFER, pack);
   try {
-    return await readBufferAsync(gl, res, pbo, w * h * 16);
+    return await readBufferAsync(gl, tracker, pbo, w * h * 16);
   } finally {
-    res.release(pbo);
+    tracker.release(pbo);
   }
 }
 
 /**
- * Decode cluster records (glsl/compact.vert layout) into counts and index lists.
+ * Decode cluster records (glsl/records.glsl layout) into counts and index lists.
  * @param {Uint32Array} words raw buffer @param {number} clusters @param {number} recordTexels @param {number} capacity
  */
 export function decodeRecords(words, clusters, recordTexels, capacity) {
@@ -79,10 +80,7 @@ export function decodeRecords(words, clusters, recordTexels, capacity) {
     const base = c * stride, n = words[base];
     counts[c] = n;
     const kept = Math.min(n, capacity), list = new Array(kept);
-    for (let k = 0; k < kept; k++) {
-      const v = words[base + 1 + (k >> 1)];
-      list[k] = k & 1 ? v >>> 16 : v & 0xffff;
-    }
+    for (let k = 0; k < kept; k++) list[k] = readRecordIndex(words, base, k);
     lists.push(list);
     sum += n; if (n > max) max = n; if (n > capacity) overflowed++; if (n) nonEmpty++;
   }
@@ -98,14 +96,16 @@ export function decodeRecords(words, clusters, recordTexels, capacity) {
 }
 
 /**
- * Decode light bounds records (glsl/boundsRecord.glsl layout) of `n` lights.
+ * Decode light bounds records (passes/layout.js BOUNDS_RECORD, glsl/boundsRecord.glsl) of `n` lights.
  * @param {Uint32Array} words raw buffer @param {number} n
  * @returns {{visible: boolean, sphere: number[], rect: number[], slices: number[]}[]}
  */
 export function decodeBounds(words, n) {
   const f = new Float32Array(words.buffer, words.byteOffset, words.length);
   return Array.from({ length: n }, (_, i) => {
-    const o = i * 20;
-    return { visible: f[o + 3] >= 0, sphere: [...f.subarray(o, o + 4)], rect: [...f.subarray(o + 4, o + 8)], slices: [f[o + 8], f[o + 9]] };
+    /** @param {string} name */
+    const texel = (name) => { const o = i * BOUNDS_FLOATS + 4 * BOUNDS_RECORD.indexOf(name); return f.subarray(o, o + 4); };
+    const sphere = texel('sphere'), slices = texel('slices');
+    return { visible: sphere[3] >= 0, sphere: [...sphere], rect: [...texel('rect')], slices: [slices[0], slices[1]] };
   });
 }

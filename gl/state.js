@@ -116,16 +116,3 @@ export function baseState(gl) {
   gl.bindBuffer(gl.PIXEL_UNPACK_BUFFER, null);
   gl.bindBuffer(gl.PIXEL_PACK_BUFFER, null);
 }
-
-/**
- * Bind textures to units 0.. in order and point sampler uniforms at them.
- * @param {WebGL2RenderingContext} gl
- * @param {[WebGLUniformLocation | null, WebGLTexture | null][]} pairs
- */
-export function bindTextures(gl, pairs) {
-  pairs.forEach(([loc, tex], u) => {
-    gl.activeTexture(gl.TEXTURE0 + u);
-    gl.bindTexture(gl.TEXTURE_2D, tex);
-    gl.uniform1i(loc, u);
-  });
-}

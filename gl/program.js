@@ -1,7 +1,7 @@
 // Compile and link with errors that name the pass, the file and the failing line, and show the
 // numbered source there (twgl / regl practice). Programs are created through the tracker.
 
-import { ShaderError } from '../errors.js';
+import { ShaderError } from './errors.js';
 import { errorLines, numberedSource, preprocess } from './preprocess.js';
 
 /**
@@ -28,22 +28,22 @@ import { errorLines, numberedSource, preprocess } from './preprocess.js';
 
 /**
  * Issue compile and link without asking for any status (no wait).
- * @param {WebGL2RenderingContext} gl @param {import('./tracker.js').Tracker} res @param {ProgramSpec} spec
+ * @param {WebGL2RenderingContext} gl @param {import('./tracker.js').Tracker} tracker @param {ProgramSpec} spec
  * @returns {PendingProgram}
  */
-export function startProgram(gl, res, spec) {
+export function startProgram(gl, tracker, spec) {
   const defines = spec.defines || {};
   const vp = preprocess(spec.vert, { ...spec.sources }, defines);
   const fp = preprocess(spec.frag, { ...spec.sources }, defines);
   /** @param {number} type @param {import('./preprocess.js').Preprocessed} pre */
   const shader = (type, pre) => {
-    const sh = res.shader(type);
+    const sh = tracker.shader(type);
     gl.shaderSource(sh, pre.code);
     gl.compileShader(sh);
     return sh;
   };
   const vs = shader(gl.VERTEX_SHADER, vp), fs = shader(gl.FRAGMENT_SHADER, fp);
-  const program = res.program();
+  const program = tracker.program();
   gl.attachShader(program, vs);
   gl.attachShader(program, fs);
   if (spec.varyings) gl.transformFeedbackVaryings(program, spec.varyings, gl.INTERLEAVED_ATTRIBS);
@@ -63,10 +63,10 @@ export function programSettled(gl, p, ext) {
 /**
  * Check a started program. Throws ShaderError naming the pass, the file and the failing line
  * with the numbered source; the shaders are deleted either way.
- * @param {WebGL2RenderingContext} gl @param {import('./tracker.js').Tracker} res @param {PendingProgram} p
+ * @param {WebGL2RenderingContext} gl @param {import('./tracker.js').Tracker} tracker @param {PendingProgram} p
  * @returns {WebGLProgram}
  */
-export function finishProgram(gl, res, p) {
+export function finishProgram(gl, tracker, p) {
   const { program, vs, fs, vp, fp, spec } = p;
   const linked = gl.getProgramParameter(program, gl.LINK_STATUS) || gl.isContextLost();
   /** @type {ShaderError | null} */ let error = null;
@@ -90,27 +90,16 @@ export function finishProgram(gl, res, p) {
   }
   // Shaders are not needed once linked; deleting them now keeps the object count honest.
   gl.detachShader(program, vs); gl.detachShader(program, fs);
-  res.deleteShader(vs); res.deleteShader(fs);
-  if (error) { res.deleteProgram(program); throw error; }
+  tracker.deleteShader(vs); tracker.deleteShader(fs);
+  if (error) { tracker.deleteProgram(program); throw error; }
   return program;
 }
 
 /**
  * Build a program, waiting for it. Throws ShaderError on a compile or link failure.
- * @param {WebGL2RenderingContext} gl @param {import('./tracker.js').Tracker} res @param {ProgramSpec} spec
+ * @param {WebGL2RenderingContext} gl @param {import('./tracker.js').Tracker} tracker @param {ProgramSpec} spec
  * @returns {WebGLProgram}
  */
-export function buildProgram(gl, res, spec) {
-  return finishProgram(gl, res, startProgram(gl, res, spec));
-}
-
-/**
- * Uniform locations by name (missing ones, optimised away by the driver, map to null).
- * @param {WebGL2RenderingContext} gl @param {WebGLProgram} prog @param {string[]} names
- * @returns {Record<string, WebGLUniformLocation | null>}
- */
-export function uniformLocations(gl, prog, names) {
-  /** @type {Record<string, WebGLUniformLocation | null>} */ const out = {};
-  for (const n of names) out[n] = gl.getUniformLocation(prog, n);
-  return out;
+export function buildProgram(gl, tracker, spec) {
+  return finishProgram(gl, tracker, startProgram(gl, tracker, spec));
 }

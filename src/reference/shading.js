@@ -16,7 +16,7 @@ const sat = (x) => Math.min(1, Math.max(0, x));
 
 /**
  * One light (a checked LightSpec: see src/lights.js checkLight) at a surface point.
- * @param {Surface64} s @param {ReturnType<typeof import('./lights.js').checkLight>} L
+ * @param {Surface64} s @param {ReturnType<typeof import('../lights.js').checkLight>} L
  * @returns {number[]} linear RGB
  */
 export function shadeLight64(s, L) {
@@ -53,7 +53,7 @@ export function shadeLight64(s, L) {
 
 /**
  * Every light, summed in index order.
- * @param {Surface64} s @param {ReturnType<typeof import('./lights.js').checkLight>[]} lights
+ * @param {Surface64} s @param {ReturnType<typeof import('../lights.js').checkLight>[]} lights
  */
 export function shadeAll64(s, lights) {
   const sum = [0, 0, 0];

@@ -56,15 +56,15 @@ export function spotSphere(range, cosOuter, sinOuter) {
  */
 export function axisSlopeBounds(u, d, r, n) {
   if (d + r < n) return null;
-  const L2 = u * u + d * d, r2 = r * r;
+  const dist2 = u * u + d * d, r2 = r * r;
   const e = n - d;
   const h = d - r < n ? Math.sqrt(Math.max(0, r2 - e * e)) : 0; // half chord on the near line
-  if (L2 <= r2) return [(u - h) / n, (u + h) / n]; // eye inside: only the chord bounds it
-  // Tangent points from the eye: T = (t^2 p +- t r p_perp) / L^2, p = (u, d), p_perp = (-d, u).
-  const t = Math.sqrt(L2 - r2);
+  if (dist2 <= r2) return [(u - h) / n, (u + h) / n]; // eye inside: only the chord bounds it
+  // Tangent points from the eye: T = (t^2 p +- t r p_perp) / L^2, p = (u, d), p_perp = (-d, u), L = |p|.
+  const t = Math.sqrt(dist2 - r2);
   const tt = t * t, tr = t * r;
-  const hiU = (tt * u + tr * d) / L2, hiD = (tt * d - tr * u) / L2; // smaller angle: max slope
-  const loU = (tt * u - tr * d) / L2, loD = (tt * d + tr * u) / L2;
+  const hiU = (tt * u + tr * d) / dist2, hiD = (tt * d - tr * u) / dist2; // smaller angle: max slope
+  const loU = (tt * u - tr * d) / dist2, loD = (tt * d + tr * u) / dist2;
   const hi = hiD >= n ? hiU / hiD : (u + h) / n;
   const lo = loD >= n ? loU / loD : (u - h) / n;
   return [lo, hi];
@@ -119,10 +119,10 @@ export function tileCone(g, tx, ty) {
  * @param {ViewLight} l
  */
 export function sphereMeetsCone(k, l) {
-  const L = Math.hypot(l.cx, l.cy, l.cz);
-  if (L <= l.r) return true;
-  const sinB = l.r / L, cosB = Math.sqrt(1 - sinB * sinB);
-  const cosC = (k.ax * l.cx + k.ay * l.cy + k.az * l.cz) / L;
+  const dist = Math.hypot(l.cx, l.cy, l.cz);
+  if (dist <= l.r) return true;
+  const sinB = l.r / dist, cosB = Math.sqrt(1 - sinB * sinB);
+  const cosC = (k.ax * l.cx + k.ay * l.cy + k.az * l.cz) / dist;
   return cosC >= k.cosA * cosB - k.sinA * sinB;
 }
 

@@ -1,13 +1,16 @@
-// Start-up self-test: is ONE/ONE blending of distinct powers of two an exact bitwise OR on this
-// device, for this mask format, with quads drawn as two triangles (shared diagonal through
-// texel centres included)? A failing format is never used.
+// The start-up mask self-test that certifies the lightRaster pass on this device: is ONE/ONE
+// blending of distinct powers of two an exact bitwise OR, for this mask format, with quads drawn
+// as two triangles (shared diagonal through texel centres included)? It draws with the raster
+// pass's own quad and bit code (glsl/maskQuad.glsl) and fragment shader (sliceMask.frag), reads
+// the texels back once, and compares them with the OR computed here. A failing format is never used.
 
-import { buildProgram } from './gl/program.js';
-import { storageTexture, targetFor } from './gl/uniforms.js';
+import { buildProgram } from '../gl/program.js';
+import { targetFor } from '../gl/targets.js';
+import { storageTexture } from '../gl/textures.js';
 import { maskFormatInfo } from './layout.js';
 
-/** mulberry32: a small seeded PRNG (the same one bench/plaza.md uses). @param {number} seed */
-export function mulberry32(seed) {
+/** A small fixed PRNG for the test rectangles (mulberry32): the test is the same on every run. @param {number} seed */
+function seeded(seed) {
   let a = seed | 0;
   return () => {
     a = (a + 0x6d2b79f5) | 0;
@@ -18,17 +21,17 @@ export function mulberry32(seed) {
 }
 
 /**
- * @param {WebGL2RenderingContext} gl @param {import('./gl/tracker.js').Tracker} res
+ * @param {WebGL2RenderingContext} gl @param {import('../gl/tracker.js').Tracker} tracker
  * @param {Record<string, string>} sources @param {import('./layout.js').MaskFormat} format
  * @returns {{ok: boolean, reason: string}}
  */
-export function maskSelfTest(gl, res, sources, format) {
+export function maskSelfTest(gl, tracker, sources, format) {
   if (format === 'float' && !(gl.getExtension('EXT_color_buffer_float') && gl.getExtension('EXT_float_blend'))) {
     return { ok: false, reason: 'EXT_color_buffer_float or EXT_float_blend is missing' };
   }
   const info = maskFormatInfo(gl, format);
   const W = 23, H = 13, n = 4 * info.bits;
-  const rnd = mulberry32(0x5eed + info.bits);
+  const rnd = seeded(0x5eed + info.bits);
   const rects = new Float32Array(4 * n);
   for (let i = 0; i < n; i++) {
     let x0 = Math.floor(rnd() * W), y0 = Math.floor(rnd() * H);
@@ -39,20 +42,20 @@ export function maskSelfTest(gl, res, sources, format) {
   }
   const made = [];
   try {
-    const program = buildProgram(gl, res, {
-      pass: 'selfTest', vert: 'selfTest.vert', frag: 'selfTest.frag', sources,
+    const program = buildProgram(gl, tracker, {
+      pass: 'maskSelfTest', vert: 'selfTest.vert', frag: 'sliceMask.frag', sources,
       defines: { CL_BITS: info.bits, CL_MASK_FLOAT: info.float },
     });
     made.push(program);
-    const rectTex = storageTexture(gl, res, gl.RGBA32F, n, 1);
+    const rectTex = storageTexture(gl, tracker, gl.RGBA32F, n, 1);
     made.push(rectTex);
     gl.bindTexture(gl.TEXTURE_2D, rectTex);
     gl.texSubImage2D(gl.TEXTURE_2D, 0, 0, 0, n, 1, gl.RGBA, gl.FLOAT, rects);
-    const target = storageTexture(gl, res, info.internalFormat, W, H);
+    const target = storageTexture(gl, tracker, info.internalFormat, W, H);
     made.push(target);
-    const fb = targetFor(gl, res, target);
+    const fb = targetFor(gl, tracker, target);
     made.push(fb);
-    const vao = res.vertexArray();
+    const vao = tracker.vertexArray();
     made.push(vao);
     gl.bindFramebuffer(gl.FRAMEBUFFER, fb);
     if (gl.checkFramebufferStatus(gl.FRAMEBUFFER) !== gl.FRAMEBUFFER_COMPLETE) return { ok: false, reason: `${format} mask target is not renderable` };
@@ -94,6 +97,6 @@ export function maskSelfTest(gl, res, sources, format) {
     }
     return bad ? { ok: false, reason: `${bad} wrong mask values, first ${first}` } : { ok: true, reason: '' };
   } finally {
-    for (const o of made) res.release(o);
+    for (const o of made) tracker.release(o);
   }
 }

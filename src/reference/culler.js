@@ -1,8 +1,8 @@
-// The CPU reference culler: the exact light set of every cluster by the rules of src/bounds.js,
-// in float64, from the same packed light data the GPU reads. Tests compare the GPU lists with
-// it, and the "cpu" culling mode (the classic approach) uploads what it computes.
+// The CPU reference culler: the exact light set of every cluster by the rules of bounds.js, in
+// float64, from the same packed light data the GPU reads. Tests compare the GPU lists with it,
+// and the "cpu" culling mode (src/cpuCulling.js, the classic approach) uses the same rules.
 
-import { LIGHT_FLOATS } from './layout.js';
+import { LIGHT_FIELD as F, LIGHT_FLOATS, SPOT_TEST } from '../../passes/layout.js';
 import { lightBounds, lightMeetsCluster, sphereMeetsCone, spotSphere, tileCone } from './bounds.js';
 import { clusterIndex, sliceDepthRange } from './grid.js';
 
@@ -17,15 +17,15 @@ export function viewLights(view, packed, count) {
   const out = [];
   for (let i = 0; i < count; i++) {
     const o = i * LIGHT_FLOATS;
-    const px = packed[o], py = packed[o + 1], pz = packed[o + 2], range = packed[o + 3];
+    const px = packed[o + F.position], py = packed[o + F.position + 1], pz = packed[o + F.position + 2], range = packed[o + F.range];
     const ax = m[0] * px + m[4] * py + m[8] * pz + m[12];
     const ay = m[1] * px + m[5] * py + m[9] * pz + m[13];
     const az = m[2] * px + m[6] * py + m[10] * pz + m[14];
-    const cosOuter = packed[o + 7];
-    const spot = cosOuter > -1.5;
+    const cosOuter = packed[o + F.cosOuter];
+    const spot = cosOuter > SPOT_TEST;
     let dx = 0, dy = 0, dz = -1, sinOuter = 0, cx = ax, cy = ay, cz = az, r = range;
     if (spot) {
-      const wx = packed[o + 8], wy = packed[o + 9], wz = packed[o + 10];
+      const wx = packed[o + F.direction], wy = packed[o + F.direction + 1], wz = packed[o + F.direction + 2];
       dx = m[0] * wx + m[4] * wy + m[8] * wz;
       dy = m[1] * wx + m[5] * wy + m[9] * wz;
       dz = m[2] * wx + m[6] * wy + m[10] * wz;

@@ -1,6 +1,6 @@
 // The cluster grid: the ONE definition of tiles, slices and cluster volumes.
-// glsl/grid.glsl implements the same formulas in float32; the CPU reference culler uses these
-// in float64. Keep the two in step (test/grid.test.js and the GPU-vs-reference tests watch it).
+// glsl/grid.glsl implements the same formulas in float32; the CPU reference culler
+// (src/reference/culler.js) uses these in float64. Keep the two in step (test/grid.test.js and the GPU-vs-reference tests watch it).
 //
 //   tiles   tilesX = ceil(width / tileSize), tilesY = ceil(height / tileSize); tile (tx, ty)
 //           holds the pixels x in [tx*T, (tx+1)*T), y in [ty*T, (ty+1)*T), y counted from the
@@ -12,7 +12,7 @@
 //           The last slice also holds everything beyond far (infinite far planes, far geometry).
 //   cluster index = tx + tilesX * (ty + tilesY * slice)
 
-import * as check from './check.js';
+import * as check from '../check.js';
 
 /**
  * Projection parameters the culling needs. Only perspective projections whose clip w is -z
@@ -22,6 +22,8 @@ import * as check from './check.js';
  * @property {number} p11 y scale
  * @property {number} p02 x offset from z (off-axis frusta)
  * @property {number} p12 y offset from z
+ * @property {number} p22 depth: z_ndc = (p22 * z_view + p23) / d
+ * @property {number} p23
  */
 
 /**
@@ -62,7 +64,7 @@ export function projectionParams(m) {
   if (!(m[0] > 0) || !(m[5] > 0)) {
     throw new RangeError(`projection m[0]=${m[0]}, m[5]=${m[5]}, must both be > 0`);
   }
-  return { p00: m[0] / k, p11: m[5] / k, p02: m[8] / k, p12: m[9] / k };
+  return { p00: m[0] / k, p11: m[5] / k, p02: m[8] / k, p12: m[9] / k, p22: m[10] / k, p23: m[14] / k };
 }
 
 /**

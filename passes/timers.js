@@ -6,9 +6,9 @@
 const RING = 4;
 
 /**
- * @param {WebGL2RenderingContext} gl @param {import('./gl/tracker.js').Tracker} res @param {boolean} enabled
+ * @param {WebGL2RenderingContext} gl @param {import('../gl/tracker.js').Tracker} tracker @param {boolean} enabled
  */
-export function createPassTimers(gl, res, enabled) {
+export function createPassTimers(gl, tracker, enabled) {
   const ext = enabled ? gl.getExtension('EXT_disjoint_timer_query_webgl2') : null;
   /** @type {{frame: number, queries: Map<string, WebGLQuery>}[]} */ const pending = [];
   /** @type {WebGLQuery[]} */ const free = [];
@@ -52,7 +52,7 @@ export function createPassTimers(gl, res, enabled) {
     /** @param {string} name @param {() => void} fn */
     time(name, fn) {
       if (!ext || !current) { fn(); return; }
-      const q = free.pop() || res.query();
+      const q = free.pop() || tracker.query();
       gl.beginQuery(ext.TIME_ELAPSED_EXT, q);
       fn();
       gl.endQuery(ext.TIME_ELAPSED_EXT);

@@ -1,0 +1,148 @@
+// The GPU frame: the mask format chosen by the self-test, the five passes, their per-pass
+// timers and error checks, and the two ways a frame's lists are made: on the GPU (run), or
+// uploaded from the CPU culler (runCpu) into the same textures.
+
+import { CapabilityError } from '../gl/errors.js';
+import { sources } from '../glsl/manifest.js';
+import { createCompactPass } from './compact.js';
+import { createDepthBoundsPass } from './depthBounds.js';
+import { layoutDefines, maskFormatInfo, recordTexels } from './layout.js';
+import { createLightBoundsPass } from './lightBounds.js';
+import { createLightRasterPass } from './lightRaster.js';
+import { maskSelfTest } from './maskSelfTest.js';
+import { createOccupancyPass } from './occupancy.js';
+import { createPassTimers } from './timers.js';
+
+/**
+ * One frame as the passes see it (src/frame.js prepares it).
+ * @typedef {object} Frame
+ * @property {import('../glsl/frameUniforms.js').FrameUniforms} uniforms
+ * @property {number} clusters clusters of the grid
+ * @property {number} count lights 0..count-1 are culled
+ * @property {import('./depthBounds.js').DepthInput | null} depth the scene's depth (depth-aware culling)
+ */
+
+/**
+ * Where the passes read this frame's lights from: the CPU store, or a texture or buffer of the
+ * application's (src/lightSource.js).
+ * @typedef {object} LightSource
+ * @property {() => void} upload bring the store up to date (uploads what changed, or copies the GPU buffer)
+ * @property {() => WebGLTexture} texture the light store texture of this frame
+ */
+
+/**
+ * Records (and, when a cluster overflows, the masks the shader then walks) made on the CPU.
+ * @typedef {{records: Uint32Array, rows: number, overflowed: number, masks: {tile: ArrayBufferView, slice: ArrayBufferView} | null}} CpuLists
+ */
+
+/**
+ * @param {WebGL2RenderingContext} gl @param {import('../gl/tracker.js').Tracker} tracker
+ * @param {{wanted: 'auto' | 'rgba8' | 'float', capacity: number, occupancy: boolean, maxLights: number,
+ *          checkErrors: boolean, gpuTimers: boolean, depthCulling: 'off' | 'behind' | 'range'}} o
+ */
+export function createPipeline(gl, tracker, o) {
+  /** @type {Record<string, {ok: boolean, reason: string}>} */ const selfTest = {};
+  const order = o.wanted === 'auto' ? /** @type {const} */ (['float', 'rgba8']) : [o.wanted];
+  /** @type {import('./layout.js').MaskFormat | null} */ let format = null;
+  for (const f of order) {
+    selfTest[f] = maskSelfTest(gl, tracker, sources, f);
+    if (selfTest[f].ok) { format = f; break; }
+  }
+  if (!format) {
+    throw new CapabilityError(`maskFormat=${JSON.stringify(o.wanted)}: the mask self-test failed (${order.map((f) => `${f}: ${selfTest[f].reason}`).join('; ')})` +
+      (o.wanted === 'float' ? '; use "rgba8" or "auto"' : ''));
+  }
+  const mask = maskFormatInfo(gl, format);
+  /** @type {Record<string, string | number | boolean>} */
+  const defines = {
+    ...layoutDefines(mask, o.capacity), CL_OCCUPANCY: o.occupancy,
+    CL_SPOTS: true, CL_OVERFLOW: true, // the general forward chunk; variants switch these off
+    CL_DEPTH_CULLING: ['off', 'behind', 'range'].indexOf(o.depthCulling),
+  };
+  const ctx = { tracker, sources, defines };
+  const bounds = createLightBoundsPass(gl, { ...ctx, maxLights: o.maxLights });
+  const raster = createLightRasterPass(gl, { ...ctx, mask });
+  const occupancy = createOccupancyPass(gl, { ...ctx, enabled: o.occupancy });
+  const compact = createCompactPass(gl, { ...ctx, recordTexels: recordTexels(o.capacity) });
+  const depthPass = createDepthBoundsPass(gl, { ...ctx, enabled: o.depthCulling !== 'off' });
+  const passes = [depthPass, bounds, raster, occupancy, compact];
+  const timers = createPassTimers(gl, tracker, o.gpuTimers);
+  /** @type {import('./layout.js').Layout | null} */ let layout = null;
+
+  /** checkErrors mode: name the pass that raised a GL error. @param {string} pass */
+  function after(pass) {
+    if (!o.checkErrors) return;
+    const e = gl.getError();
+    if (e !== gl.NO_ERROR) throw new Error(`GL error 0x${e.toString(16)} after pass ${pass}`);
+  }
+  /** @param {string} name @param {() => void} fn */
+  const step = (name, fn) => { timers.time(name, fn); after(name); };
+
+  /** @param {WebGLTexture | null} tex @param {number} w @param {number} h @param {number} format @param {number} type @param {ArrayBufferView} data */
+  function upload(tex, w, h, format, type, data) {
+    gl.bindTexture(gl.TEXTURE_2D, tex);
+    gl.texSubImage2D(gl.TEXTURE_2D, 0, 0, 0, w, h, format, type, data);
+    gl.bindTexture(gl.TEXTURE_2D, null);
+  }
+
+  return {
+    format, mask, selfTest, defines, timers,
+    get records() { return compact.texture; },
+    get recordsBuffer() { return compact.buffer; },
+    get boundsBuffer() { return bounds.buffer; },
+    get tileMask() { return raster.tileMask; },
+    get sliceMask() { return raster.sliceMask; },
+    get tileOcc() { return occupancy.tileOcc; },
+    get sliceOcc() { return occupancy.sliceOcc; },
+    get tileDepth() { return depthPass.tileDepth; },
+    get slicingTexture() { return depthPass.slicingTexture; },
+    get depthFramebuffers() { return depthPass.framebuffers; },
+    /** @param {import('./layout.js').Layout} l */
+    resize(l) {
+      layout = l;
+      for (const p of passes) p.resize(l);
+    },
+    /**
+     * The GPU frame: bounds, masks, occupancy, compaction.
+     * @param {Frame} frame @param {LightSource} lights
+     */
+    run(frame, lights) {
+      const u = frame.uniforms;
+      timers.begin();
+      step('upload', () => lights.upload());
+      if (o.depthCulling !== 'off') step('depthBounds', () => depthPass.run(u, frame.depth));
+      if (frame.count > 0) {
+        const d = { tileDepth: depthPass.tileDepth, slicingTexture: depthPass.slicingTexture };
+        step('lightBounds', () => bounds.run(u, lights.texture(), frame.count, d.slicingTexture));
+        step('lightRaster', () => raster.run(u, bounds.texture, frame.count, d));
+        step('occupancy', () => occupancy.run(u, raster.tileMask, raster.sliceMask));
+        step('compact', () => compact.run(u, frame.clusters, {
+          tileMask: raster.tileMask, sliceMask: raster.sliceMask, tileOcc: occupancy.tileOcc, sliceOcc: occupancy.sliceOcc, bounds: bounds.texture, ...d,
+        }));
+      }
+      timers.end();
+    },
+    /**
+     * The "cpu" frame: records (and masks, if a cluster overflows) made by the CPU culler, uploaded.
+     * @param {Frame} frame @param {CpuLists} made
+     */
+    runCpu(frame, made) {
+      const l = /** @type {import('./layout.js').Layout} */ (layout);
+      timers.begin();
+      // The CPU knows no depths: the slicing texture gets the uniform slicing the records use.
+      if (o.depthCulling !== 'off') step('depthBounds', () => depthPass.run(frame.uniforms, null));
+      step('upload', () => {
+        upload(compact.texture, l.recordWidth, made.rows, gl.RGBA_INTEGER, gl.UNSIGNED_INT, made.records);
+        if (made.masks) {
+          upload(raster.tileMask, l.tileMask.width, l.tileMask.height, gl.RGBA, mask.type, made.masks.tile);
+          upload(raster.sliceMask, l.sliceMask.width, l.sliceMask.height, gl.RGBA, mask.type, made.masks.slice);
+        }
+      });
+      if (made.masks) step('occupancy', () => occupancy.run(frame.uniforms, raster.tileMask, raster.sliceMask));
+      timers.end();
+    },
+    dispose() {
+      for (const p of passes) p.dispose();
+    },
+  };
+}
