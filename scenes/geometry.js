@@ -19,6 +19,7 @@ export function addBox(m, c, s) {
     [[0, 0, 1], [1, 0, 0], [0, 1, 0]], [[0, 0, -1], [0, 1, 0], [1, 0, 0]],
   ];
   for (const [n, a, b] of faces) {
+    /** @param {number} sa @param {number} sb */
     const corner = (sa, sb) => [0, 1, 2].map((k) => c[k] + h[k] * (n[k] + sa * a[k] + sb * b[k]));
     const q = [corner(-1, -1), corner(1, -1), corner(1, 1), corner(-1, 1)];
     for (const i of [0, 1, 2, 0, 2, 3]) { m.position.push(...q[i]); m.normal.push(...n); }
@@ -46,6 +47,7 @@ export function addGround(m, size, y = 0, n = 8) {
  */
 export function addWall(m, c, w, h, normal) {
   const t = normal[0] !== 0 ? [0, 0, normal[0]] : [-normal[2], 0, 0];
+  /** @param {number} a @param {number} b */
   const p = (a, b) => [c[0] + t[0] * a * w / 2, c[1] + b * h / 2, c[2] + t[2] * a * w / 2];
   const q = [p(-1, -1), p(1, -1), p(1, 1), p(-1, 1)];
   for (const i of [0, 1, 2, 0, 2, 3]) { m.position.push(...q[i]); m.normal.push(...normal); }

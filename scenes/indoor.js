@@ -17,7 +17,9 @@ export function indoorMesh() {
     // walls along x (at z = i*CELL) and along z (at x = i*CELL), each cell side with a door gap
     const a = -half + i * CELL, b = -half + j * CELL;
     const door = i > 0 && i < N && r() < 0.7;
+    /** @param {number} x0 @param {number} x1 */
     const seg = (x0, x1) => x1 > x0 && addBox(m, [(x0 + x1) / 2, HEIGHT / 2, a], [x1 - x0, HEIGHT, 0.2]);
+    /** @param {number} z0 @param {number} z1 */
     const segZ = (z0, z1) => z1 > z0 && addBox(m, [a, HEIGHT / 2, (z0 + z1) / 2], [0.2, HEIGHT, z1 - z0]);
     if (door) { seg(b, b + 2.2); seg(b + 3.8, b + CELL); } else seg(b, b + CELL);
     const door2 = i > 0 && i < N && r() < 0.7;
@@ -34,7 +36,7 @@ export function indoorMesh() {
 export function indoorLights(n, o = {}) {
   const r = mulberry32(o.seed ?? 4321);
   const half = (CELL * N) / 2;
-  const out = [];
+  /** @type {import('../src/lights.js').LightSpec[]} */ const out = [];
   for (let i = 0; i < n; i++) {
     const x = -half + 0.3 + r() * (CELL * N - 0.6), z = -half + 0.3 + r() * (CELL * N - 0.6);
     const warm = [1, 0.75 + 0.2 * r(), 0.45 + 0.3 * r()];

@@ -29,7 +29,9 @@ export function plazaMesh() {
 
 /** @param {number} h @returns {number[]} HSV(h, 1, 1) as linear RGB */
 export function hue(h) {
+  /** @param {number} n */
   const k = (n) => (n + h * 6) % 6;
+  /** @param {number} n */
   const f = (n) => 1 - Math.max(0, Math.min(k(n), 4 - k(n), 1));
   return [f(5), f(3), f(1)];
 }
@@ -41,7 +43,7 @@ export function hue(h) {
  */
 export function plazaLights(n, o = {}) {
   const r = mulberry32(1234);
-  const out = [];
+  /** @type {import('../src/lights.js').LightSpec[]} */ const out = [];
   for (let i = 0; i < n; i++) {
     const x = -50 + 100 * r(), z = -50 + 100 * r(), y = 0.5 + 2.5 * r(), h = r();
     out.push({ type: 'point', position: [x, y, z], color: hue(h), intensity: o.intensity ?? 1, range: o.range ?? 4 });
