@@ -160,7 +160,7 @@ export function createApp({ canvas, gl, state, notify }) {
       drawView(state.view, state.mode, cam);
     }
     if (state.grid) overlays.drawGrid(state.tile);
-    if (state.volumes) overlays.drawVolumes(c.uniforms.clLights, cam.viewProj, L.count);
+    if (state.volumes) overlays.drawVolumes(/** @type {WebGLTexture} */ (c.uniforms.clLights), cam.viewProj, L.count); // never null once c.update() ran (above)
     shadeTimer.end();
     const t3 = performance.now();
     Object.assign(last, { cpuMs: t3 - t0, lightMs: t1 - tl, updateMs: t2 - t1, drawMs: t3 - t2, time: t });

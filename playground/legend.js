@@ -40,6 +40,7 @@ function sliceColour(s) {
  * @returns {string}
  */
 export function legendHtml(s, info) {
+  /** @param {string} title @param {string} right */
   const bar = (title, right) => `<div>${title}</div><div class="bar" style="background:${HEAT_CSS}"></div>` +
     `<div class="ticks"><span>0</span><span>${Math.round(s.heatMax / 2)}</span><span>${s.heatMax}${right}</span></div>`;
   switch (s.view) {

@@ -106,6 +106,7 @@ function start() {
   }
 
   let warm = 0; // deterministic mode: frames rendered so far of the initial `frames`
+  /** @param {number} now requestAnimationFrame's timestamp (ms) */
   function tick(now) {
     if (stopped) return;
     requestAnimationFrame(tick);

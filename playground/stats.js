@@ -60,7 +60,7 @@ export function createStats(el, getApp) {
     const app = getApp(), cl = app.cl;
     if (inFlight || performance.now() - lastRead < every) return null;
     inFlight = true; lastRead = performance.now();
-    return cl.readClusters().then((r) => {
+    return cl.readClusters().then((/** @type {any} */ r) => {
       if (app.cl === cl) { clusters = { ...r.stats, frame: r.frame, grid: r.grid }; clusterOwner = cl; }
       return clusters;
     }).catch(() => null).finally(() => { inFlight = false; });
