@@ -34,6 +34,7 @@ export const TUNED = 'depth range + lean shader';
  * 1280x720). 'head' is the configuration quoted in the ratios: picked from an interleaved grid
  * experiment at 1,024 and 4,096 plaza lights before the run (in SwiftShader the compaction pass
  * costs about 5 us per cluster, so fewer, deeper clusters win); every grid is reported.
+ * @type {Record<string, {tileSize: number, slices: number, sliceNear: 'scene' | null, capacity: number, maskFormat: string, unscaled?: boolean}>}
  */
 export const GRIDS = {
   head: { tileSize: 12, slices: 48, sliceNear: 'scene', capacity: 126, maskFormat: 'float' },

@@ -10,11 +10,18 @@ const f = (/** @type {number | null | undefined} */ v, d = 1) => (v == null || !
 const ms = (/** @type {any} */ v) => (v == null ? '-' : v >= 1000 ? `${(v / 1000).toFixed(2)} s` : `${v.toFixed(0)} ms`);
 const epsName = (/** @type {number | null} */ e) => (e ? `1/${Math.round(1 / e)}` : 'scene');
 
+/**
+ * One group's row of summarize(): ours (head grid) and, per other method, how many times slower it ran.
+ * @typedef {{group: any, tag: any, scene: any, lights: any, eps: any, width: any, height: any, oursMs: any, tunedMs: any,
+ *   slowerBy: Record<string, number | null>, slowerThanTunedBy: Record<string, number | null>}} RatioRow
+ */
+
 /** @param {any} r the result object */
 export function summarize(r) {
   const cases = r.cases;
   const groups = [...new Set(cases.map((/** @type {any} */ c) => c.group))];
-  const ratios = groups.map((g) => {
+  // Cast: tsc does not drop the nulls from the element type on filter(Boolean).
+  const ratios = /** @type {RatioRow[]} */ (groups.map((g) => {
     const cs = cases.filter((/** @type {any} */ c) => c.group === g), ours = cs.find(HEAD);
     if (!ok(ours)) return null;
     /** @type {Record<string, number | null>} */ const vs = {};
@@ -23,7 +30,7 @@ export function summarize(r) {
     /** @type {Record<string, number | null>} */ const vsTuned = {};
     if (ok(tuned)) for (const c of cs) if (ok(c) && c.method !== 'gpu-clustered') vsTuned[c.method] = c.msMedian / tuned.msMedian;
     return { group: g, tag: ours.tag, scene: ours.scene, lights: ours.lights, eps: ours.eps, width: ours.width, height: ours.height, oursMs: ours.msMedian, tunedMs: ok(tuned) ? tuned.msMedian : null, slowerBy: vs, slowerThanTunedBy: vsTuned };
-  }).filter(Boolean);
+  }).filter(Boolean));
   const at = (/** @type {string} */ scene, /** @type {number} */ n, w = 320) => ratios.find((x) => (x.tag === 'lights' || x.tag === 'tiny') && x.scene === scene && x.lights === n && x.eps === 1 / 16 && x.width === w);
   const key = at('plaza', 4096) || at('plaza', 32, 128);
   const engines = ['babylon', 'playcanvas', 'three'].map((e) => {
@@ -32,7 +39,7 @@ export function summarize(r) {
     const tuned = rs.filter((x) => x.slowerThanTunedBy[e] != null);
     return {
       engine: r.engines?.[e] || e, method: e, ratios: rs.map((x) => ({ lights: x.lights, width: x.width, height: x.height, ratio: x.slowerBy[e], ratioTuned: x.slowerThanTunedBy[e] ?? null })),
-      met: rs.length ? rs.every((x) => x.slowerBy[e] > 1) : null, metTuned: tuned.length ? tuned.every((x) => /** @type {number} */ (x.slowerThanTunedBy[e]) > 1) : null, notRun: fails,
+      met: rs.length ? rs.every((x) => /** @type {number} */ (x.slowerBy[e]) > 1) : null, metTuned: tuned.length ? tuned.every((x) => /** @type {number} */ (x.slowerThanTunedBy[e]) > 1) : null, notRun: fails,
     };
   });
   // Cut-off sweep on the head grid: light-cluster pairs and evaluated lights per halving of eps.
@@ -47,10 +54,10 @@ export function summarize(r) {
   };
   const cpu = cases.filter((/** @type {any} */ c) => HEAD(c) && ok(c) && c.tag === 'lights' && c.scene === 'plaza').sort((/** @type {any} */ a, /** @type {any} */ b) => a.lights - b.lights)
     .map((/** @type {any} */ c) => ({ lights: c.lights, cpuMsPerFrame: c.cpuMsPerFrame }));
-  const cpuVals = cpu.map((x) => x.cpuMsPerFrame);
+  const cpuVals = cpu.map((/** @type {any} */ x) => x.cpuMsPerFrame);
   // Light LOD skips lights on purpose (opt-in): its misses are its error, reported in its rows, not culling misses.
   const withCulling = cases.filter((/** @type {any} */ c) => c.culling && !c.variant?.lodPixels);
-  const fn = withCulling.reduce((s, /** @type {any} */ c) => s + c.culling.falseNegatives, 0);
+  const fn = withCulling.reduce((/** @type {number} */ s, /** @type {any} */ c) => s + c.culling.falseNegatives, 0);
   return {
     ratios,
     skips: skipRows(cases),

@@ -59,7 +59,7 @@ export async function runBench(o) {
   for (const g of plan.groups) for (const c of g.cases) Object.assign(c, { id: id++, groupKey: g.key });
   const groups = plan.groups.map((g) => ({ ...g, cases: g.cases.filter((/** @type {any} */ c) => !c.skip) })).filter((g) => g.cases.length);
   const total = groups.reduce((s, g) => s + g.cases.length, 0);
-  const est = groups.map((g) => (g.noReference ? 0 : caseSeconds({ ...g, method: 'reference' }, plan.protocol, true)) + g.cases.reduce((s, c) => s + caseSeconds(c, plan.protocol, true), 0));
+  const est = groups.map((g) => (g.noReference ? 0 : caseSeconds({ ...g, method: 'reference' }, plan.protocol, true)) + g.cases.reduce((/** @type {number} */ s, /** @type {any} */ c) => s + caseSeconds(c, plan.protocol, true), 0));
   console.log(`bench: ${o.mode} run, ${groups.length} groups, ${total} cases (${id - total} not run), methods interleaved frame by frame, browser ${o.browser}; estimate ${clock(est.reduce((a, b) => a + b, 0))}`);
   const snap = o.lib ? librarySnapshot(o.lib) : null;
   if (snap) console.log(`bench: library and scenes from commit ${snap.hash}`);
@@ -98,7 +98,7 @@ export async function runBench(o) {
       spent += took; spentEst += est[gi];
       info ||= r.info || null;
       if (r.reference?.failed) refNotes.set(g.key, `the reference failed: ${r.reference.failed}`);
-      g.cases.forEach((c, k) => {
+      g.cases.forEach((/** @type {any} */ c, /** @type {number} */ k) => {
         const m = r.failed ? { failed: `group failed: ${r.failed}` } : r.methods[k] || { failed: 'no result' };
         results.set(c.id, { ...m, consoleErrors: r.consoleErrors });
         const med = m.ms?.length ? [...m.ms].sort((a, b) => a - b)[m.ms.length >> 1] : null;

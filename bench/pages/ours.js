@@ -74,7 +74,8 @@ export async function createOurs(cfg) {
   // Depth-aware culling: the module's depth pre-pass (a depth-only draw of the scene) every frame,
   // timed with the frame, then update() with that depth.
   const update = (/** @type {{view: any, projection: any}} */ c, /** @type {ArrayLike<number>} */ viewProj) =>
-    cl.update(v.depthCulling ? { ...c, depth: cl.depthPrepass(renderer.drawDepth(viewProj)) } : c);
+    // Cast: the library's Camera typedef does not list `depth`, which update() reads (src/frame.js checkCamera).
+    cl.update(/** @type {Parameters<typeof cl.update>[0]} */ (v.depthCulling ? { ...c, depth: cl.depthPrepass(renderer.drawDepth(viewProj)) } : c));
   /** @type {Record<string, number[]>} */ const passes = {};
   let lastPassFrame = -1;
   const frame = { viewProj: cam.viewProj, eye: cam.eye, mode: brute ? 1 : 0, ...def.material };

@@ -39,7 +39,7 @@ async function setup(canvas, def) {
   mat.useMetalness = true; mat.metalness = def.material.metallic; mat.gloss = 1 - def.material.roughness;
   mat.diffuse = new pc.Color(gamma(def.material.albedo[0]), gamma(def.material.albedo[1]), gamma(def.material.albedo[2]));
   mat.update();
-  const add = (/** @type {string} */ type, /** @type {number[]} */ pos, /** @type {number[]} */ scale) => {
+  const add = (/** @type {'plane' | 'box'} */ type, /** @type {number[]} */ pos, /** @type {number[]} */ scale) => {
     const e = new pc.Entity();
     e.addComponent('render', { type, material: mat, castShadows: false, receiveShadows: false });
     e.setPosition(pos[0], pos[1], pos[2]); e.setLocalScale(scale[0], scale[1], scale[2]);

@@ -18,7 +18,7 @@ async function setup(canvas, def) {
   renderer.toneMapping = THREE.NoToneMapping;
   renderer.setClearColor(0x000000, 1);
   /** @type {string[]} */ const shaderErrors = [];
-  renderer.debug.onShaderError = (gl, program) => { shaderErrors.push(String(gl.getProgramInfoLog(program)).slice(0, 300)); };
+  renderer.debug.onShaderError = (/** @type {WebGLRenderingContext} */ gl, /** @type {WebGLProgram} */ program) => { shaderErrors.push(String(gl.getProgramInfoLog(program)).slice(0, 300)); };
   const scene = new THREE.Scene();
   const c = def.camera;
   const camera = new THREE.PerspectiveCamera((c.fovY * 180) / Math.PI, canvas.width / canvas.height, c.near, c.far);
