@@ -16,6 +16,12 @@ const TEXTURES = Object.freeze({
 });
 
 /**
+ * The chunk's textures of one frame, by sampler name (clSlicingTex only with depth culling).
+ * @typedef {{clLights: WebGLTexture, clRecords: WebGLTexture, clTileMask: WebGLTexture, clSliceMask: WebGLTexture,
+ *            clTileOcc: WebGLTexture, clSliceOcc: WebGLTexture, clSlicingTex?: WebGLTexture}} ChunkTextures
+ */
+
+/**
  * Names of the chunk's sampler uniforms for a configuration.
  * @param {boolean} depthCulling
  * @returns {string[]}
@@ -26,16 +32,16 @@ export function chunkTextures(depthCulling) {
 
 /**
  * This frame's texture for each sampler name.
- * @param {string[]} names @param {Record<string, any>} pipe the pipeline @param {WebGLTexture | null} lights
- * @returns {Record<string, WebGLTexture | null>}
+ * @param {string[]} names @param {Record<string, any>} pipe the pipeline @param {WebGLTexture} lights
+ * @returns {ChunkTextures}
  */
 export function chunkTextureValues(names, pipe, lights) {
-  /** @type {Record<string, WebGLTexture | null>} */ const out = {};
+  /** @type {Record<string, WebGLTexture>} */ const out = {};
   for (const n of names) {
     const from = TEXTURES[/** @type {keyof typeof TEXTURES} */ (n)];
     out[n] = from === 'lights' ? lights : pipe[from];
   }
-  return out;
+  return /** @type {ChunkTextures} */ (out);
 }
 
 /**
