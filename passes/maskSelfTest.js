@@ -9,15 +9,10 @@ import { targetFor } from '../gl/targets.js';
 import { storageTexture } from '../gl/textures.js';
 import { maskFormatInfo } from './layout.js';
 
-/** A small fixed PRNG for the test rectangles (mulberry32): the test is the same on every run. @param {number} seed */
-function seeded(seed) {
-  let a = seed | 0;
-  return () => {
-    a = (a + 0x6d2b79f5) | 0;
-    let t = Math.imul(a ^ (a >>> 15), 1 | a);
-    t = (t + Math.imul(t ^ (t >>> 7), 61 | t)) ^ t;
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
+/** A fixed sequence in [0, 1) for the test rectangles (an LCG): the test is the same on every run. @param {number} seed */
+function sequence(seed) {
+  let x = seed >>> 0;
+  return () => (x = (Math.imul(x, 1664525) + 1013904223) >>> 0) / 4294967296;
 }
 
 /**
@@ -31,7 +26,7 @@ export function maskSelfTest(gl, tracker, sources, format) {
   }
   const info = maskFormatInfo(gl, format);
   const W = 23, H = 13, n = 4 * info.bits;
-  const rnd = seeded(0x5eed + info.bits);
+  const rnd = sequence(0x5eed + info.bits);
   const rects = new Float32Array(4 * n);
   for (let i = 0; i < n; i++) {
     let x0 = Math.floor(rnd() * W), y0 = Math.floor(rnd() * H);

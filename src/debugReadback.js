@@ -37,11 +37,11 @@ export function debugReadback(gl, tracker, state, alive) {
      */
     async readClusters() {
       const s = current('readClusters');
-      const g = s.grid, L = s.layout, bytes = g.clusterCount * L.recordTexels * 16;
+      const g = s.grid, layout = s.layout, bytes = g.clusterCount * layout.recordTexels * 16;
       const words = s.cpuRecordWords ? s.cpuRecordWords.slice(0, bytes / 4)
         : s.lightCount === 0 ? new Uint32Array(bytes / 4)
           : await readBufferAsync(gl, tracker, /** @type {WebGLBuffer} */ (s.pipe.recordsBuffer), bytes);
-      return { ...decodeRecords(words, g.clusterCount, L.recordTexels, s.capacity), grid: g, frame: s.frame, lightCount: s.lightCount };
+      return { ...decodeRecords(words, g.clusterCount, layout.recordTexels, s.capacity), grid: g, frame: s.frame, lightCount: s.lightCount };
     },
 
     /**

@@ -60,7 +60,7 @@ export function axisSlopeBounds(u, d, r, n) {
   const e = n - d;
   const h = d - r < n ? Math.sqrt(Math.max(0, r2 - e * e)) : 0; // half chord on the near line
   if (dist2 <= r2) return [(u - h) / n, (u + h) / n]; // eye inside: only the chord bounds it
-  // Tangent points from the eye: T = (t^2 p +- t r p_perp) / L^2, p = (u, d), p_perp = (-d, u), L = |p|.
+  // Tangent points from the eye: T = (t^2 p +- t r p_perp) / |p|^2, p = (u, d), p_perp = (-d, u).
   const t = Math.sqrt(dist2 - r2);
   const tt = t * t, tr = t * r;
   const hiU = (tt * u + tr * d) / dist2, hiD = (tt * d - tr * u) / dist2; // smaller angle: max slope
