@@ -20,7 +20,10 @@ export async function launch(name) {
     display = await ensureDisplay();
     browser = await firefox.launch({
       channel: /** @type {any} */ ('moz-firefox'), executablePath: process.env.FIREFOX_PATH || '/usr/bin/firefox-esr', headless: true,
-      firefoxUserPrefs: { 'webgl.sanitize-unmasked-renderer': false }, // the real renderer string for the record
+      firefoxUserPrefs: {
+        'webgl.sanitize-unmasked-renderer': false, // the real renderer string for the record
+        'privacy.reduceTimerPrecision': false, // performance.now() to the microsecond, not rounded to 1 ms
+      },
       env: { ...process.env, HOME: process.env.HOME || '/root', DISPLAY: display.display },
     });
   } else throw new Error(`--browser ${name}: must be chromium or firefox`);

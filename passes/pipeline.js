@@ -11,6 +11,7 @@ import { createLightBoundsPass } from './lightBounds.js';
 import { createLightRasterPass } from './lightRaster.js';
 import { maskSelfTest } from './maskSelfTest.js';
 import { createOccupancyPass } from './occupancy.js';
+import { createFinishTimers } from './finishTimers.js';
 import { createPassTimers } from './timers.js';
 
 /**
@@ -38,7 +39,7 @@ import { createPassTimers } from './timers.js';
 /**
  * @param {WebGL2RenderingContext} gl @param {import('../gl/tracker.js').Tracker} tracker
  * @param {{wanted: 'auto' | 'rgba8' | 'float', capacity: number, occupancy: boolean, maxLights: number,
- *          checkErrors: boolean, gpuTimers: boolean, depthCulling: 'off' | 'behind' | 'range'}} o
+ *          checkErrors: boolean, gpuTimers: boolean | 'finish', depthCulling: 'off' | 'behind' | 'range'}} o
  */
 export function createPipeline(gl, tracker, o) {
   /** @type {Record<string, {ok: boolean, reason: string}>} */ const selfTest = {};
@@ -66,7 +67,7 @@ export function createPipeline(gl, tracker, o) {
   const compact = createCompactPass(gl, { ...ctx, recordTexels: recordTexels(o.capacity) });
   const depthPass = createDepthBoundsPass(gl, { ...ctx, enabled: o.depthCulling !== 'off' });
   const passes = [depthPass, bounds, raster, occupancy, compact];
-  const timers = createPassTimers(gl, tracker, o.gpuTimers);
+  const timers = o.gpuTimers === 'finish' ? createFinishTimers(gl, tracker) : createPassTimers(gl, tracker, o.gpuTimers);
   /** @type {import('./layout.js').Layout | null} */ let layout = null;
 
   /** checkErrors mode: name the pass that raised a GL error. @param {string} pass */

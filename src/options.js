@@ -18,8 +18,9 @@ import { MAX_LIGHTS, maxCapacity } from '../passes/layout.js';
  * @property {boolean} [occupancy] build per-word occupancy so loops skip empty mask words (default true)
  * @property {boolean} [checkErrors] debugging: call gl.getError() after every pass and throw naming the pass.
  *   This waits for the GPU; leave it off outside tests (default false)
- * @property {boolean} [gpuTimers] time each pass with EXT_disjoint_timer_query_webgl2 where present; results
- *   arrive frames later in `gpuTimes` (polled, never waited for) (default false)
+ * @property {boolean | 'finish'} [gpuTimers] true: time each pass with EXT_disjoint_timer_query_webgl2 where present;
+ *   results arrive frames later in `gpuTimes` (polled, never waited for). 'finish': profiling in any browser, each
+ *   pass bracketed by gl.finish() and timed on the clock (stalls every pass: perturbs what it measures) (default false)
  * @property {'off' | 'behind' | 'range'} [depthCulling] use the scene's depth (camera.depth in update()): per-tile depth
  *   ranges cull lights and skip empty clusters, and the slicing adapts to the visible depths, all on the GPU.
  *   'behind' culls only what lies behind the opaque depth (transparent surfaces stay right); 'range' also what lies
@@ -39,6 +40,12 @@ export const DEFAULT_OPTIONS = Object.freeze({
   maxLights: 1024, tileSize: 32, slices: 24, sliceNear: null, maxLightsPerCluster: 126, maskFormat: 'auto', occupancy: true, checkErrors: false, gpuTimers: false, depthCulling: 'off', lodPixels: 0, preserveState: 'bindings', culling: 'gpu',
 });
 
+/** @param {unknown} v @returns {boolean | 'finish'} */
+function timersOption(v) {
+  if (v === true || v === false || v === 'finish') return v;
+  throw new TypeError(`gpuTimers=${check.show(v)}, must be true, false or "finish"`);
+}
+
 /**
  * Check user options against DEFAULT_OPTIONS and the device's transform feedback limit.
  * @param {ClusteredLightingOptions | undefined} options @param {number} maxTf MAX_TRANSFORM_FEEDBACK_INTERLEAVED_COMPONENTS
@@ -55,7 +62,7 @@ export function parseOptions(options, maxTf) {
     maskFormat: check.oneOf('maskFormat', o.maskFormat, /** @type {const} */ (['auto', 'rgba8', 'float'])),
     occupancy: check.bool('occupancy', o.occupancy),
     checkErrors: check.bool('checkErrors', o.checkErrors),
-    gpuTimers: check.bool('gpuTimers', o.gpuTimers),
+    gpuTimers: timersOption(o.gpuTimers),
     culling: check.oneOf('culling', o.culling, /** @type {const} */ (['gpu', 'cpu'])),
     lodPixels: check.int('lodPixels', o.lodPixels, 0, 4096),
     preserveAll: check.oneOf('preserveState', o.preserveState, /** @type {const} */ (['bindings', 'all'])) === 'all',

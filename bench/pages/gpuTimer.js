@@ -1,18 +1,32 @@
 // A TIME_ELAPSED query around one pass per frame (the forward draw, which the library cannot
 // time because it does not issue it). Results are polled in later frames, never waited for;
 // where EXT_disjoint_timer_query_webgl2 is missing (Firefox, WebKit here) nothing is measured.
+// With `finish` (the profiling mode, bench/profile.mjs) the draw is bracketed by full syncs
+// (gl.finish() and a 1-pixel readPixels: Chromium's finish() alone does not wait) and timed on
+// the clock instead, in every browser, as the library's gpuTimers: 'finish' does.
 
-/** @param {WebGL2RenderingContext} gl */
-export function createGpuTimer(gl) {
-  const ext = gl.getExtension('EXT_disjoint_timer_query_webgl2');
+/** @param {WebGL2RenderingContext} gl @param {boolean} [finish] */
+export function createGpuTimer(gl, finish = false) {
+  const ext = finish ? null : gl.getExtension('EXT_disjoint_timer_query_webgl2');
   /** @type {WebGLQuery[]} */ const pending = [];
   /** @type {WebGLQuery[]} */ const free = [];
   /** @type {number[]} */ const samples = [];
+  const px = new Uint8Array(4);
+  // Reads the bound framebuffer: the forward draw's, complete and RGBA8 in the bench.
+  const sync = () => { gl.finish(); gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px); };
   return {
-    available: !!ext,
+    available: !!ext || finish,
     samples,
     /** @param {() => void} fn */
     time(fn) {
+      if (finish) {
+        sync();
+        const t = performance.now();
+        fn();
+        sync();
+        samples.push(performance.now() - t);
+        return;
+      }
       if (!ext) { fn(); return; }
       const q = free.pop() || /** @type {WebGLQuery} */ (gl.createQuery());
       gl.beginQuery(ext.TIME_ELAPSED_EXT, q);

@@ -21,6 +21,8 @@ import { cameraMatrices, sceneDef } from './scene.js';
  *   a "skip what is not needed" item (plan.mjs VARIANTS): library options, the lean forward variant, a still camera
  * @property {number} batch lights per draw in the measurement passes
  * @property {boolean} [checkBuckets] also count reaching lights by a loop over all lights and compare
+ * @property {Record<string, any>} [options] library options that override the grid's (bench/profile.mjs experiments)
+ * @property {boolean} [profile] time every pass and the forward draw with gl.finish() brackets (any browser; perturbing)
  */
 
 /** A context, the scene, and a clustered lighting configured by the case. @param {OursCase} cfg */
@@ -32,8 +34,8 @@ function build(cfg) {
   const v = cfg.variant || { name: '' };
   const cl = createClusteredLighting(gl, {
     maxLights: Math.max(1, cfg.lights), tileSize: cfg.tileSize, slices: cfg.slices, sliceNear: cfg.sliceNear ?? null, maxLightsPerCluster: cfg.capacity,
-    maskFormat: cfg.maskFormat, culling: cfg.method === 'cpu-clustered' ? 'cpu' : 'gpu', gpuTimers: true,
-    depthCulling: v.depthCulling ?? 'off', occupancy: v.occupancy ?? true, lodPixels: v.lodPixels ?? 0,
+    maskFormat: cfg.maskFormat, culling: cfg.method === 'cpu-clustered' ? 'cpu' : 'gpu', gpuTimers: cfg.profile ? 'finish' : true,
+    depthCulling: v.depthCulling ?? 'off', occupancy: v.occupancy ?? true, lodPixels: v.lodPixels ?? 0, ...(cfg.options || {}),
   });
   cl.setLights(def.lights);
   cl.resize(cfg.width, cfg.height);
@@ -69,12 +71,13 @@ export async function createOurs(cfg) {
   const { gl, def, cl, cam, moved, mesh, camera } = build(cfg);
   const v = cfg.variant || { name: '' };
   const renderer = createSceneRenderer(gl, cl, mesh, { variants: !!v.lean });
-  const forward = createGpuTimer(gl);
+  const forward = createGpuTimer(gl, !!cfg.profile);
   const brute = cfg.method === 'brute-force';
+  const depthOn = (cfg.options?.depthCulling ?? v.depthCulling ?? 'off') !== 'off';
   // Depth-aware culling: the module's depth pre-pass (a depth-only draw of the scene) every frame,
   // timed with the frame, then update() with that depth.
   const update = (/** @type {{view: any, projection: any}} */ c, /** @type {ArrayLike<number>} */ viewProj) =>
-    cl.update(v.depthCulling ? { ...c, depth: cl.depthPrepass(renderer.drawDepth(viewProj)) } : c);
+    cl.update(depthOn ? { ...c, depth: cl.depthPrepass(renderer.drawDepth(viewProj)) } : c);
   /** @type {Record<string, number[]>} */ const passes = {};
   let lastPassFrame = -1;
   const frame = { viewProj: cam.viewProj, eye: cam.eye, mode: brute ? 1 : 0, ...def.material };

@@ -1,0 +1,83 @@
+#!/usr/bin/env node
+// `npm run profile -- [options]`: where the time of our frame goes, pass by pass, in any browser.
+// One scene / light count / size, one or more library configurations side by side in one page
+// (each in its own WebGL context, interleaved frame by frame as in the benchmark), every pass
+// and the forward draw bracketed by gl.finish() (the library's gpuTimers: 'finish'), so Firefox
+// and WebKit, which have no timer queries, are measured too. The brackets stall the pipeline at
+// every pass: the passes' sum exceeds an unperturbed frame; read the split, and compare frame
+// times with `npm run bench`.
+//
+//   --browser chromium|firefox   (default chromium)
+//   --scene plaza|street|indoor  --lights N  --size WxH  --eps E (range = sqrt(1/E); default the scene's)
+//   --config NAME=JSON           library options of one configuration (repeatable; default: the defaults)
+//   --frames N                   timed frames per configuration (default 12)
+//   --counts                     also count lights evaluated / reaching per fragment (slow at high counts)
+import { launch } from './browser.mjs';
+import { buildPages, serve } from './serve.mjs';
+
+/** @param {string[]} argv */
+function parseArgs(argv) {
+  const o = { browser: 'chromium', scene: 'plaza', lights: 4096, width: 320, height: 180, eps: /** @type {number | null} */ (1 / 16), frames: 12, counts: false,
+    configs: /** @type {{name: string, options: Record<string, any>}[]} */ ([]) };
+  for (let i = 0; i < argv.length; i++) {
+    const a = argv[i], next = () => argv[++i];
+    if (a === '--browser') o.browser = next();
+    else if (a === '--scene') o.scene = next();
+    else if (a === '--lights') o.lights = Number(next());
+    else if (a === '--size') [o.width, o.height] = next().split('x').map(Number);
+    else if (a === '--eps') { const e = next(); o.eps = e === 'scene' ? null : Number(eval(e)); } // eslint-disable-line no-eval
+    else if (a === '--frames') o.frames = Number(next());
+    else if (a === '--counts') o.counts = true;
+    else if (a === '--config') {
+      const s = next(), k = s.indexOf('=');
+      o.configs.push({ name: k > 0 ? s.slice(0, k) : s, options: k > 0 ? JSON.parse(s.slice(k + 1)) : {} });
+    } else throw new Error(`unknown argument ${a} (see the top of bench/profile.mjs)`);
+  }
+  if (!o.configs.length) o.configs.push({ name: 'defaults', options: {} });
+  return o;
+}
+
+const fmt = (/** @type {number | null | undefined} */ v) => (v == null ? '-' : v >= 100 ? v.toFixed(0) : v.toFixed(1));
+const median = (/** @type {number[]} */ a) => (a.length ? [...a].sort((x, y) => x - y)[a.length >> 1] : null);
+
+async function main() {
+  const o = parseArgs(process.argv.slice(2));
+  const dir = await buildPages({ log: (s) => console.log(`profile: ${s}`) });
+  const server = await serve(dir, 'group.html');
+  const browser = await launch(/** @type {any} */ (o.browser));
+  try {
+    const batch = Math.max(64, Math.floor(2 ** 25 / (o.width * o.height)));
+    // The library's own defaults unless a configuration says otherwise: the grid fields are left out.
+    const methods = o.configs.map((c) => ({
+      page: 'ours', scene: o.scene, method: 'gpu-clustered', lights: o.lights, width: o.width, height: o.height, eps: o.eps,
+      tileSize: undefined, slices: undefined, sliceNear: undefined, capacity: undefined, maskFormat: 'auto',
+      variant: c.options.lean ? { name: 'lean', lean: true } : null, options: Object.fromEntries(Object.entries(c.options).filter(([k]) => k !== 'lean')),
+      batch, profile: true, checkBuckets: false,
+    }));
+    const group = { reference: null, methods, protocol: { warmup: 3, frames: o.frames, minFrames: 3, budgetMs: 60_000 }, measure: { image: false, counting: o.counts } };
+    console.log(`profile: ${browser.name} ${browser.version}, ${o.scene}, ${o.lights} lights, ${o.width}x${o.height}, ${o.configs.length} configuration(s), gl.finish() around every pass`);
+    const r = await browser.runGroup(server.url, group, 1_800_000, (s) => { if (/^setup \d+ failed/.test(s)) console.log(`  ${s}`); });
+    if (r.failed) throw new Error(r.failed);
+    console.log(`renderer: ${r.info?.renderer}`);
+    const passes = [...new Set(r.methods.flatMap((/** @type {any} */ m) => Object.keys(m.gpuMsByPass || {})))];
+    const head = ['config', 'frame ms', ...passes.map((p) => `${p} ms`), 'grid', 'evaluated', 'FP ratio', 'FN'];
+    const rows = r.methods.map((/** @type {any} */ m, k) => {
+      if (m.failed) return [o.configs[k].name, `FAILED: ${m.failed}`];
+      const g = m.grid ? `${m.grid.tilesX}x${m.grid.tilesY}x${m.grid.slices}` : '-';
+      const c = m.culling;
+      return [o.configs[k].name, fmt(median(m.ms)), ...passes.map((p) => fmt(m.gpuMsByPass?.[p])), g,
+        c ? fmt(c.evaluatedPerFragment.mean) : '-', c ? c.falsePositiveRatio?.toFixed(2) ?? '-' : '-', c ? String(c.falseNegatives) : '-'];
+    });
+    const width = head.map((h, i) => Math.max(h.length, ...rows.map((row) => String(row[i] ?? '').length)));
+    for (const row of [head, ...rows]) console.log(row.map((v, i) => String(v ?? '').padStart(width[i])).join('  '));
+    for (const [k, m] of r.methods.entries()) if (m.clusterStats) console.log(`${o.configs[k].name}: clusters ${m.clusterStats.clusters}, non-empty ${m.clusterStats.nonEmpty}, pairs ${m.clusterStats.lightClusterPairs}, max ${m.clusterStats.maxPerCluster}, overflowed ${m.clusterStats.overflowed}`);
+    if (r.consoleErrors?.length) console.log(`console errors: ${r.consoleErrors.join(' | ')}`);
+  } finally {
+    await browser.close();
+    await server.close();
+    (await import('node:fs')).rmSync(dir, { recursive: true, force: true });
+  }
+}
+
+if (import.meta.url === `file://${process.argv[1]}`) main().catch((e) => { console.error(e); process.exit(1); });
+export { parseArgs };
