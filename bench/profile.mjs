@@ -12,12 +12,13 @@
 //   --config NAME=JSON           library options of one configuration (repeatable; default: the defaults)
 //   --frames N                   timed frames per configuration (default 12)
 //   --counts                     also count lights evaluated / reaching per fragment (slow at high counts)
+//   --min                        each pass's fastest frame instead of the median (a shared, loaded machine)
 import { launch } from './browser.mjs';
 import { buildPages, serve } from './serve.mjs';
 
 /** @param {string[]} argv */
 function parseArgs(argv) {
-  const o = { browser: 'chromium', scene: 'plaza', lights: 4096, width: 320, height: 180, eps: /** @type {number | null} */ (1 / 16), frames: 12, counts: false,
+  const o = { browser: 'chromium', scene: 'plaza', lights: 4096, width: 320, height: 180, eps: /** @type {number | null} */ (1 / 16), frames: 12, counts: false, min: false,
     configs: /** @type {{name: string, options: Record<string, any>}[]} */ ([]) };
   for (let i = 0; i < argv.length; i++) {
     const a = argv[i], next = () => argv[++i];
@@ -28,6 +29,7 @@ function parseArgs(argv) {
     else if (a === '--eps') { const e = next(); o.eps = e === 'scene' ? null : Number(eval(e)); } // eslint-disable-line no-eval
     else if (a === '--frames') o.frames = Number(next());
     else if (a === '--counts') o.counts = true;
+    else if (a === '--min') o.min = true;
     else if (a === '--config') {
       const s = next(), k = s.indexOf('=');
       o.configs.push({ name: k > 0 ? s.slice(0, k) : s, options: k > 0 ? JSON.parse(s.slice(k + 1)) : {} });
@@ -52,7 +54,7 @@ async function main() {
       page: 'ours', scene: o.scene, method: 'gpu-clustered', lights: o.lights, width: o.width, height: o.height, eps: o.eps,
       tileSize: undefined, slices: undefined, sliceNear: undefined, capacity: undefined, maskFormat: 'auto',
       variant: c.options.lean ? { name: 'lean', lean: true } : null, options: Object.fromEntries(Object.entries(c.options).filter(([k]) => k !== 'lean')),
-      batch, profile: true, checkBuckets: false,
+      batch, profile: o.min ? 'min' : true, checkBuckets: false,
     }));
     const group = { reference: null, methods, protocol: { warmup: 3, frames: o.frames, minFrames: 3, budgetMs: 60_000 }, measure: { image: false, counting: o.counts } };
     console.log(`profile: ${browser.name} ${browser.version}, ${o.scene}, ${o.lights} lights, ${o.width}x${o.height}, ${o.configs.length} configuration(s), gl.finish() around every pass`);

@@ -3,7 +3,7 @@
 // (passes/layout.js BOUNDS_RECORD gives the order and the CL_BOUNDS_<NAME> texel defines):
 //   sphere  view-space centre, inflated radius (< 0: the light is invisible this frame)
 //   rect    tile x0, y0, x1, y1 (inclusive)
-//   slices  s0, s1, cosOuter (below CL_SPOT_TEST for point lights), sinOuter
+//   slices  fine slices f0, f1, cosOuter (below CL_SPOT_TEST for point lights), sinOuter
 //   apex    view-space light position, range
 //   axis    view-space spot direction, 0
 uniform highp sampler2D clBounds;

@@ -1,6 +1,7 @@
 // Clustered lighting for the application's fragment shader (paste after #version and your
 // precision statements; it sets highp defaults). Variants (cl.createForwardProgram picks them):
-// CL_SPOTS 0 drops the spot cone code, CL_OVERFLOW 0 the mask walk of overflowing clusters.
+// CL_SPOTS 0 drops the spot cone code, CL_OVERFLOW 0 the mask walk (then a fragment whose
+// cluster has no list, see below, loops over every light instead: exact, slower).
 // Functions:
 //   vec3 clShade(ClSurface s)      lights of this fragment's cluster (GPU-made lists)
 //   vec3 clShadeAll(ClSurface s)   every light, in index order (the brute-force reference)
@@ -9,25 +10,30 @@
 //                                  walk the cluster's light indices yourself (c.light)
 //   vec3 clShadeLightIndex(ClSurface s, int i)   light i at s; ClShading clPrepare(ClSurface s) and
 //   vec3 clShadeIndexAt(ClShading p, int i)      the same with the per-surface terms computed once
+// A fragment walks its cluster's record. It walks the tile's mask AND its fine slice's mask
+// instead (a superset, ascending: exact, slower) where the record cannot serve it: the cluster
+// holds more lights than the record (overflow), or, with depth-aware culling, the fragment lies
+// outside the depths its tile's lists serve (a surface the depth did not see: in front of the
+// opaque one, or past float rounding).
 #include "common"
 #include "grid"
 #include "lights"
 #include "masks"
+#include "tiles"
 #include "records"
 #include "brdf"
 
-uniform highp usampler2D clRecords;
-uniform ivec4 clRecordLayout; // records per row, 0, 0, 0
-uniform mat4 clView;
+uniform highp usampler2DArray clRecords;
 
 struct ClCursor {
   int light;      // current light index (valid after clNext returned true)
   int count;      // lights in the cluster (may exceed CL_CAPACITY)
-  bool overflow;  // count > CL_CAPACITY: walking the masks instead of the record
-  ivec2 record;   // first texel of the record
+  bool overflow;  // walking the masks instead of the record (overflow, or no list for this depth)
+  ivec2 record;   // the record's texel
   int k;          // next record slot
   ivec2 tile;
-  int slice;
+  int slice;      // the cluster within its tile (the slice, without depth-aware culling); -1: no list
+  int fine;       // the fragment's fine slice
   int group;      // mask walk state
   uint words;
   int word;
@@ -35,32 +41,30 @@ struct ClCursor {
   uvec4 bits;
 };
 
-// The cluster (tile x, tile y, slice) of a shaded point. The tile is that of the point's own
-// projection, not of the pixel: one point then decides tile and slice, even where interpolation
-// drifts from the pixel centre (huge clipped triangles on very large viewports). Normally the
-// two agree to a fraction of a pixel.
-ivec3 clClusterOf(vec2 fragCoord, vec3 position) {
+// The cell of a shaded point: tile, fine slice, and the cluster slot in the tile (-1: no list).
+// The tile is that of the point's own projection, not of the pixel: one point then decides tile
+// and slice, even where interpolation drifts from the pixel centre (huge clipped triangles on
+// very large viewports). Normally the two agree to a fraction of a pixel.
+ivec4 clCellOf(vec2 fragCoord, vec3 position) {
   vec3 v = (clView * vec4(position, 1.0)).xyz;
   float d = -v.z;
   vec2 p = d > 0.0 ? vec2(clPixelX(v.x / d), clPixelY(v.y / d)) : fragCoord;
   ivec2 t = clTileOfPixel(clamp(p, vec2(0.0), clScreen.xy - 0.5)); // clamp first: int() of a huge float is undefined
-  return ivec3(t, clSliceOfDepth(d));
+  int f = clFineSliceOfDepth(d);
+  return ivec4(t, f, clClusterSlot(clTileOf(t), d, f));
 }
 
-// First texel of cluster c's record.
-ivec2 clRecordTexel(ivec3 c) {
-  int cl = c.x + clGrid.x * (c.y + clGrid.y * c.z);
-  return ivec2((cl % clRecordLayout.x) * CL_RECORD_TEXELS, cl / clRecordLayout.x);
-}
+uint clRecordWord(ivec2 record, int u) { return texelFetch(clRecords, ivec3(record, u >> 2), 0)[u & 3]; }
 
 ClCursor clBegin(vec2 fragCoord, vec3 position) {
   ClCursor c;
-  ivec3 cc = clClusterOf(fragCoord, position);
-  c.tile = cc.xy;
-  c.slice = cc.z;
-  c.record = clRecordTexel(cc);
-  c.count = clCounts.x == 0 ? 0 : int(texelFetch(clRecords, c.record, 0).x);
-  c.overflow = c.count > CL_CAPACITY;
+  ivec4 cell = clCellOf(fragCoord, position);
+  c.tile = cell.xy;
+  c.fine = cell.z;
+  c.slice = cell.w;
+  c.record = clRecordTexel(c.tile.x + clGrid.x * c.tile.y, max(c.slice, 0));
+  c.count = clCounts.x == 0 || c.slice < 0 ? 0 : int(clRecordWord(c.record, 0));
+  c.overflow = clCounts.x > 0 && (c.slice < 0 || c.count > CL_CAPACITY);
   c.k = 0;
   c.light = -1;
   c.group = -1;
@@ -72,20 +76,16 @@ ClCursor clBegin(vec2 fragCoord, vec3 position) {
 }
 
 bool clNext(inout ClCursor c) {
-#if CL_OVERFLOW
   if (!c.overflow) {
-#endif
     if (c.k >= c.count) return false;
-    int u = clRecordUint(c.k);
-    uint v = texelFetch(clRecords, c.record + ivec2(u >> 2, 0), 0)[u & 3];
-    c.light = clRecordIndexOf(v, c.k);
+    c.light = clRecordIndexOf(clRecordWord(c.record, clRecordUint(c.k)), c.k);
     c.k++;
     return true;
-#if CL_OVERFLOW
   }
-  // Overflow: the record holds only the first CL_CAPACITY lights, so walk the cluster's
-  // tile AND slice masks (a superset, ascending). Slower, never drops a light. One of the three
-  // deliberate copies of the mask walk (see compact.vert): change all three together.
+#if CL_OVERFLOW
+  // The record cannot serve this fragment: walk the tile AND fine-slice masks (a superset,
+  // ascending). Slower, never drops a light. One of the three deliberate copies of the mask
+  // walk (see compact.frag): change all three together.
   while (true) {
     if (c.chan < 4) {
       uint b = c.bits[c.chan];
@@ -100,15 +100,20 @@ bool clNext(inout ClCursor c) {
       uint wb = clLowestBit(c.words);
       c.words ^= wb;
       c.word = 32 * c.group + clBitIndex(wb);
-      c.bits = clTileWord(c.tile, c.word) & clSliceWord(c.slice, c.word);
+      c.bits = clTileWord(c.tile, c.word) & clSliceWord(0, c.fine, c.word);
       c.chan = 0;
     } else {
       c.group++;
       if (c.group >= clCounts.z) return false;
-      c.words = clGroupWords(c.tile, c.slice, c.group);
+      c.words = clGroupWords(c.tile, 0, c.fine, c.group);
     }
   }
   return false;
+#else
+  // Variant without the mask walk: every light, in index order (exact, slower).
+  if (c.k >= clCounts.x) return false;
+  c.light = c.k++;
+  return true;
 #endif
 }
 
@@ -135,23 +140,23 @@ vec3 clShadeLightIndex(ClSurface s, int i) { return clShadeIndexAt(clPrepare(s),
 // (measured: the walk alone 240-345 ms of a 310-390 ms frame at 4,096 lights).
 vec3 clShade(ClSurface s) {
   if (clCounts.x == 0) return vec3(0.0); // no lights: one branch, nothing fetched
-  ivec3 cc = clClusterOf(gl_FragCoord.xy, s.position);
-  ivec2 rec = clRecordTexel(cc);
-  uvec4 t = texelFetch(clRecords, rec, 0);
-  int count = int(t.x);
+  ivec4 cell = clCellOf(gl_FragCoord.xy, s.position);
+  ivec2 rec = clRecordTexel(cell.x + clGrid.x * cell.y, max(cell.w, 0));
+  uvec4 t = texelFetch(clRecords, ivec3(rec, 0), 0);
+  int count = cell.w < 0 ? CL_CAPACITY + 1 : int(t.x);
   ClShading p = clPrepare(s);
   vec3 sum = vec3(0.0);
-#if CL_OVERFLOW
   if (count > CL_CAPACITY) {
-    // Overflow: walk the tile AND slice masks (a superset, ascending); never drops a light.
-    // The third deliberate copy of the mask walk (see compact.vert).
+#if CL_OVERFLOW
+    // No record for this fragment: walk the tile AND fine-slice masks (a superset, ascending);
+    // never drops a light. The third deliberate copy of the mask walk (see compact.frag).
     for (int g = 0; g < clCounts.z; g++) {
-      uint words = clGroupWords(cc.xy, cc.z, g);
+      uint words = clGroupWords(cell.xy, 0, cell.z, g);
       while (words != 0u) {
         uint wb = clLowestBit(words);
         words ^= wb;
         int w = 32 * g + clBitIndex(wb);
-        uvec4 bits = clTileWord(cc.xy, w) & clSliceWord(cc.z, w);
+        uvec4 bits = clTileWord(cell.xy, w) & clSliceWord(0, cell.z, w);
         for (int ch = 0; ch < 4; ch++) {
           uint b = bits[ch];
           while (b != 0u) {
@@ -162,12 +167,14 @@ vec3 clShade(ClSurface s) {
         }
       }
     }
+#else
+    for (int i = 0; i < clCounts.x; i++) sum += clShadeIndexAt(p, i);
+#endif
     return sum;
   }
-#endif
   for (int k = 0; k < count; k++) {
     int u = clRecordUint(k);
-    if ((u & 3) == 0 && (k & 1) == 0) t = texelFetch(clRecords, rec + ivec2(u >> 2, 0), 0); // next texel
+    if ((u & 3) == 0 && (k & 1) == 0) t = texelFetch(clRecords, ivec3(rec, u >> 2), 0); // next layer
     sum += clShadeIndexAt(p, clRecordIndexOf(t[u & 3], k));
   }
   return sum;

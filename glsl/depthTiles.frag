@@ -1,42 +1,66 @@
 #version 300 es
-// Pass depthBounds, step 1: one fragment per tile reads the tile's pixels of the application's
-// depth texture and writes the record of depth.glsl.
+// Pass depthBounds: one fragment per tile reads the tile's pixels of the application's depth
+// texture and writes what the tile's lists serve (tiles.glsl): the view depths [lo, hi] of its
+// geometry, widened by the depth buffer's quantisation and by float32 rounding of positions far
+// from the origin, their fine slices and the clusters over them.
+//   CL_DEPTH_CULLING 1 "behind": a visible fragment lies in front of its pixel's opaque depth, so
+//     lo = 0 (everything in front too; a pixel without geometry: everything behind as well);
+//   CL_DEPTH_CULLING 2 "range": [nearest, farthest] of the geometry, no clusters where none.
+// Either way a fragment outside [lo, hi] is shaded by the mask walk (clustered.glsl): exact.
 #include "common"
 #include "grid"
+#include "tiles"
 
 uniform highp sampler2D clDepth;  // the application's depth (red channel)
 uniform vec4 clDepthParams;       // cleared depth value, 1 = depth is z_ndc (clip control [0,1]), 0, 0
 uniform int clDepthValid;         // 0: no depth this frame, every depth is possible
 
-layout(location = 0) out uvec4 clTileDepthOut; // float bits: see depth.glsl
+layout(location = 0) out uvec4 clTileOut;
 
 // The depth buffer holds at least 16 bits; half a step each way keeps the reduction conservative.
 const float CL_DEPTH_EPS = 1.0 / 65536.0;
 
 // View depth of a depth-buffer value: z_ndc = (P22 z + P23) / -z  =>  d = P23 / (z_ndc + P22),
-// with P22, P23 of the projection in clProjZ.xy (grid.glsl).
-// Values that map behind the eye or to infinity count as infinitely far.
+// with P22, P23 of the projection in clProjZ.xy (grid.glsl). Values that map behind the eye or
+// to infinity count as infinitely far.
 float clViewDepthOf(float depth) {
   float z = clDepthParams.y > 0.5 ? depth : 2.0 * depth - 1.0;
   float d = clProjZ.y / (z + clProjZ.x);
   return d > 0.0 && d < 3.0e38 ? d : 3.0e38;
 }
 
+uvec4 clEncodeTile(float lo, float hi) {
+  if (!(lo <= hi)) return uvec4(floatBitsToUint(3.0e38), floatBitsToUint(0.0), 0u, 0u);
+  int s0 = clFineSliceOfDepth(lo), s1 = hi >= 3.0e38 ? clFineSlices() - 1 : clFineSliceOfDepth(hi);
+  int m = 0;
+  while ((s1 >> m) - (s0 >> m) + 1 > clGrid.z) m++;
+  int n = (s1 >> m) - (s0 >> m) + 1;
+  return uvec4(floatBitsToUint(lo), floatBitsToUint(hi), uint(s0) | (uint(s1) << 12) | (uint(m) << 24), uint(n));
+}
+
 void main() {
   ivec2 t = ivec2(gl_FragCoord.xy);
-  if (clDepthValid == 0) { clTileDepthOut = floatBitsToUint(vec4(0.0, 3.0e38, 1.0, 1.0)); return; }
+  if (clDepthValid == 0) { clTileOut = clEncodeTile(0.0, 3.0e38); return; }
   ivec2 p0 = t * clGrid.w;
   ivec2 p1 = min(p0 + clGrid.w, ivec2(clScreen.xy));
-  float lo = 3.0e38, hi = 0.0, geometry = 0.0, empty = 0.0;
+  float lo = 3.0e38, hi = 0.0;
+  bool empty = false;
   for (int y = p0.y; y < p1.y; y++) {
     for (int x = p0.x; x < p1.x; x++) {
       float z = texelFetch(clDepth, ivec2(x, y), 0).r;
-      if (z == clDepthParams.x) { empty += 1.0; continue; }
+      if (z == clDepthParams.x) { empty = true; continue; }
       float a = clViewDepthOf(clamp(z - CL_DEPTH_EPS, 0.0, 1.0)), b = clViewDepthOf(clamp(z + CL_DEPTH_EPS, 0.0, 1.0));
       lo = min(lo, min(a, b));
       hi = max(hi, max(a, b));
-      geometry += 1.0;
     }
   }
-  clTileDepthOut = floatBitsToUint(vec4(lo, hi, geometry, empty));
+  // A shaded point's depth comes from its float32 position, which is off by a few ulps of its
+  // distance from the origin: widen by the eye's distance from the origin (clView's translation)
+  // and the depth itself, relative 2^-20 each.
+  float slack = (length(clView[3].xyz) + hi) * (1.0 / 1048576.0);
+#if CL_DEPTH_CULLING == 1
+  clTileOut = clEncodeTile(0.0, empty ? 3.0e38 : hi + slack);
+#else
+  clTileOut = clEncodeTile(max(0.0, lo - slack), hi >= 3.0e38 ? hi : hi + slack);
+#endif
 }

@@ -1,35 +1,28 @@
 // The cluster grid in float32: the formulas of src/reference/grid.js (the float64 reference), in
 // step. The uniforms are the frame's (glsl/frameUniforms.js).
-uniform ivec4 clGrid;    // tilesX, tilesY, slices, tileSize (pixels)
+uniform ivec4 clGrid;    // tilesX, tilesY, slices (clusters per tile), tileSize (pixels)
 uniform vec4 clScreen;   // width, height (pixels), near, far
-uniform vec4 clSlicing;  // sliceNear, sliceScale = (S-1)/log2(far/sliceNear), log2(sliceNear), far
+uniform vec4 clSlicing;  // sliceNear, sliceScale = (F-1)/log2(far/sliceNear) for F fine slices, log2(sliceNear), far
 uniform vec4 clProj;     // p00, p11, p02, p12 (x_ndc = p00 * x/d - p02, d = -z_view)
 uniform vec4 clProjZ;    // p22, p23, 0, 0 (z_ndc = (p22 z_view + p23) / d); all of the projection divided by -m[11]
 uniform ivec4 clCounts;  // light count, active mask words, active occupancy groups, LOD pixels (0: off)
+uniform mat4 clView;     // world (relative to the light store's origin) to view
 
-#if CL_DEPTH_CULLING
-// Depth-aware culling adapts the slicing to the depth range the scene actually shows. Only the
-// GPU knows that range (nothing is read back), so the depthBounds pass writes the slicing here.
-uniform highp usampler2D clSlicingTex; // float bits
-vec4 clSlicingNow() { return uintBitsToFloat(texelFetch(clSlicingTex, ivec2(0), 0)); }
-#else
-vec4 clSlicingNow() { return clSlicing; }
-#endif
+// Fine slices: CL_REFINE per slice (src/reference/grid.js).
+int clFineSlices() { return CL_REFINE * clGrid.z; }
 
-// Slice of view depth d. NaN, d < sliceNear -> 0; beyond far -> last slice.
-int clSliceOfDepth(float d) {
-  vec4 sl = clSlicingNow();
-  if (clGrid.z == 1 || !(d >= sl.x)) return 0;
-  float t = floor((log2(d) - sl.z) * sl.y);
-  t = t >= 0.0 ? min(t, float(clGrid.z)) : 0.0; // keeps int() defined for Inf
-  return min(clGrid.z - 1, 1 + int(t));
+// Fine slice of view depth d. NaN, d < sliceNear -> 0; beyond far -> the last fine slice.
+int clFineSliceOfDepth(float d) {
+  if (!(d >= clSlicing.x) || clSlicing.y == 0.0) return 0;
+  float t = floor((log2(d) - clSlicing.z) * clSlicing.y);
+  t = t >= 0.0 ? min(t, float(clFineSlices())) : 0.0; // keeps int() defined for Inf
+  return min(clFineSlices() - 1, 1 + int(t));
 }
 
-// View-depth interval [d0, d1) of slice s; d1 < 0 means open (the last slice).
-vec2 clSliceDepthRange(int s) {
-  vec4 sl = clSlicingNow();
-  float d0 = s == 0 ? clScreen.z : exp2(sl.z + float(s - 1) / sl.y);
-  float d1 = s == clGrid.z - 1 ? -1.0 : exp2(sl.z + float(s) / sl.y);
+// View-depth interval [d0, d1) of fine slice f; d1 < 0 means open (the last fine slice).
+vec2 clFineDepthRange(int f) {
+  float d0 = f == 0 ? clScreen.z : exp2(clSlicing.z + float(f - 1) / clSlicing.y);
+  float d1 = f >= clFineSlices() - 1 ? -1.0 : exp2(clSlicing.z + float(f) / clSlicing.y);
   return vec2(d0, d1);
 }
 

@@ -6,7 +6,6 @@
 #include "lights"
 #include "bounds"
 
-uniform mat4 clView;
 
 out vec4 bSphere;
 out vec4 bRect;
@@ -54,6 +53,6 @@ void main() {
   float T = float(clGrid.w);
   vec2 tmax = vec2(clGrid.xy - 1);
   bRect = vec4(clamp(floor(vec2(x0, y0) / T), vec2(0.0), tmax), clamp(floor(vec2(x1, y1) / T), vec2(0.0), tmax));
-  bSlices.xy = vec2(float(clSliceOfDepth(max(d - r, clScreen.z))), float(clSliceOfDepth(d + r)));
+  bSlices.xy = vec2(float(clFineSliceOfDepth(max(d - r, clScreen.z))), float(clFineSliceOfDepth(d + r))); // fine slices
   bSphere.w = r;
 }

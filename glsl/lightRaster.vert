@@ -1,11 +1,14 @@
 #version 300 es
 // Pass lightRaster: one quad per light into a mask atlas (maskQuad.glsl), all lights in one
 // non-instanced draw: SwiftShader runs each instance of an instanced draw separately (measured
-// ~26 us per instance, 220 ms for 4,096 lights), a plain draw in one go. CL_SLICE_MASK selects
-// the slice-mask variant (quad over the light's slice range) over the tile-mask one (its tile rect).
+// ~26 us per instance, 220 ms for 4,096 lights), a plain draw in one go.
+//   tile mask (CL_SLICE_MASK 0): one quad over the light's tile rectangle, six vertices a light;
+//   slice mask (CL_SLICE_MASK 1): one quad over its fine-slice range [f0, f1] (level 0 of the
+//   word's block, masks.glsl; the sliceLevels pass derives the coarser levels from it).
 #include "common"
 #include "grid"
 #include "boundsRecord"
+#include "masks"
 #include "maskQuad"
 
 uniform ivec4 clRasterLayout; // blocks per row, block width, block height, 0
@@ -22,7 +25,7 @@ void main() {
   vValue = vec4(0.0);
   vBlock = ivec2(0);
   if (sph.w < 0.0) { gl_Position = vec4(-2.0, -2.0, 0.0, 1.0); return; } // zero-area, clipped
-  int word = i / (4 * CL_BITS);
+  int word = i / CL_BITS_PER_TEXEL;
   ivec2 block = ivec2(word % clRasterLayout.x, word / clRasterLayout.x) * clRasterLayout.yz;
 #if CL_SLICE_MASK
   vec4 sl = clBoundsTexel(i, CL_BOUNDS_SLICES);
@@ -33,7 +36,7 @@ void main() {
   vec2 lo = vec2(block) + rc.xy;
   vec2 hi = vec2(block) + rc.zw + 1.0;
 #endif
-  gl_Position = clQuadVertex(gl_VertexID - 6 * i, lo, hi, clTarget);
+  gl_Position = clQuadVertex(gl_VertexID % 6, lo, hi, clTarget);
   vValue = clMaskValue(i);
   vBlock = block;
 }

@@ -5,9 +5,8 @@ import boundsRecord from './boundsRecord.glsl?raw';
 import brdf from './brdf.glsl?raw';
 import clustered from './clustered.glsl?raw';
 import common from './common.glsl?raw';
+import compactFrag from './compact.frag?raw';
 import compactVert from './compact.vert?raw';
-import depth from './depth.glsl?raw';
-import depthSlicingFrag from './depthSlicing.frag?raw';
 import depthTilesFrag from './depthTiles.frag?raw';
 import discardFrag from './discard.frag?raw';
 import fullscreenVert from './fullscreen.vert?raw';
@@ -20,16 +19,18 @@ import masks from './masks.glsl?raw';
 import occupancyFrag from './occupancy.frag?raw';
 import records from './records.glsl?raw';
 import selfTestVert from './selfTest.vert?raw';
+import sliceLevelsFrag from './sliceLevels.frag?raw';
 import sliceMaskFrag from './sliceMask.frag?raw';
 import tests from './tests.glsl?raw';
+import tiles from './tiles.glsl?raw';
 import tileMaskFrag from './tileMask.frag?raw';
 
 /** All GLSL sources by the name `#include` and the passes use. */
 export const sources = Object.freeze({
-  bounds, boundsRecord, brdf, clustered, common, depth, grid, lights, maskQuad, masks, records, tests,
-  'depthTiles.frag': depthTilesFrag, 'depthSlicing.frag': depthSlicingFrag,
-  'compact.vert': compactVert, 'discard.frag': discardFrag, 'fullscreen.vert': fullscreenVert,
+  bounds, boundsRecord, brdf, clustered, common, grid, lights, maskQuad, masks, records, tests, tiles,
+  'depthTiles.frag': depthTilesFrag,
+  'compact.vert': compactVert, 'compact.frag': compactFrag, 'discard.frag': discardFrag, 'fullscreen.vert': fullscreenVert,
   'lightBounds.vert': lightBoundsVert, 'lightRaster.vert': lightRasterVert, 'occupancy.frag': occupancyFrag,
-  'selfTest.vert': selfTestVert, 'sliceMask.frag': sliceMaskFrag,
+  'selfTest.vert': selfTestVert, 'sliceLevels.frag': sliceLevelsFrag, 'sliceMask.frag': sliceMaskFrag,
   'tileMask.frag': tileMaskFrag,
 });

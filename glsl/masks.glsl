@@ -2,15 +2,26 @@
 // A mask texel holds 4 channels of CL_BITS bits (RGBA8: 8 bits as k/255; RGBA32F: 24 exact
 // integer bits), so CL_BITS_PER_TEXEL = 4 * CL_BITS lights share a texel. Word w of every tile
 // lives in block w of an atlas (blocks of tilesX x tilesY texels, clMaskLayout.x blocks per
-// row); slice masks likewise with blocks of slices x 1. Occupancy: bit j of group g is set when
-// word 32g + j is non-zero, so loops skip empty words.
+// row). Slice masks likewise, with blocks of CL_SLICE_BLOCK x 1 texels: the word's fine slices
+// (level 0), then pairs of them (level 1), then quadruples, the slices (level 2), side by side;
+// level m says "light i may touch an aligned run of 2^m fine slices" (tiles.glsl clusters are such
+// runs). Level 0 lives in clSliceMask (the lightRaster pass draws it), levels 1 and 2 in
+// clSliceLevels (the sliceLevels pass ORs them from level 0), each at its place in the block.
+// Occupancy: bit j of group g is set when word 32g + j is non-zero, so loops skip empty words;
+// the slice occupancy covers every level.
 uniform highp sampler2D clTileMask;
 uniform highp sampler2D clSliceMask;
+uniform highp sampler2D clSliceLevels;
 uniform highp usampler2D clTileOcc;
 uniform highp usampler2D clSliceOcc;
 uniform ivec4 clMaskLayout; // blocks per row: tile mask, slice mask, tile occupancy, slice occupancy
 
 #define CL_BITS_PER_TEXEL (4 * CL_BITS)
+// A slice-mask block: levels 0..CL_LEVELS-1 of widths F, F/2, F/4 for F = CL_REFINE * slices.
+#define CL_SLICE_BLOCK (clGrid.z * (2 * CL_REFINE - 1))
+
+// Where level m starts in a slice-mask block: F (2 - 2^(1-m)).
+int clSliceLevelOffset(int m) { return clGrid.z * (2 * CL_REFINE - ((2 * CL_REFINE) >> m)); }
 
 ivec2 clAtlasTexel(int block, int perRow, ivec2 blockSize, ivec2 local) {
   return ivec2(block % perRow, block / perRow) * blockSize + local;
@@ -27,17 +38,37 @@ uvec4 clDecodeMask(vec4 v) {
 uvec4 clTileWord(ivec2 t, int w) {
   return clDecodeMask(texelFetch(clTileMask, clAtlasTexel(w, clMaskLayout.x, clGrid.xy, t), 0));
 }
-uvec4 clSliceWord(int s, int w) {
-  return clDecodeMask(texelFetch(clSliceMask, clAtlasTexel(w, clMaskLayout.y, ivec2(clGrid.z, 1), ivec2(s, 0)), 0));
+// Word w of run c at level m (level 0: fine slice c).
+uvec4 clSliceWord(int m, int c, int w) {
+  ivec2 at = clAtlasTexel(w, clMaskLayout.y, ivec2(CL_SLICE_BLOCK, 1), ivec2(clSliceLevelOffset(m) + c, 0));
+  return clDecodeMask(m == 0 ? texelFetch(clSliceMask, at, 0) : texelFetch(clSliceLevels, at, 0));
 }
 
-// Which words of group g can hold lights of cluster (t, s).
-uint clGroupWords(ivec2 t, int s, int g) {
+vec4 clEncodeMask(uvec4 v) {
+#if CL_MASK_FLOAT
+  return vec4(v);
+#else
+  return vec4(v) / 255.0;
+#endif
+}
+
+// Which words of group g can hold lights of tile t and run c at level m.
+uint clGroupWords(ivec2 t, int m, int c, int g) {
 #if CL_OCCUPANCY
   return texelFetch(clTileOcc, clAtlasTexel(g, clMaskLayout.z, clGrid.xy, t), 0).r &
-         texelFetch(clSliceOcc, clAtlasTexel(g, clMaskLayout.w, ivec2(clGrid.z, 1), ivec2(s, 0)), 0).r;
+         texelFetch(clSliceOcc, clAtlasTexel(g, clMaskLayout.w, ivec2(CL_SLICE_BLOCK, 1), ivec2(clSliceLevelOffset(m) + c, 0)), 0).r;
 #else
   int n = clCounts.y - 32 * g;
   return n >= 32 ? 0xFFFFFFFFu : (1u << uint(n)) - 1u;
+#endif
+}
+
+// Does tile t hold any light? (Without occupancy: assume so.)
+bool clTileHasLights(ivec2 t) {
+#if CL_OCCUPANCY
+  for (int g = 0; g < clCounts.z; g++) if (texelFetch(clTileOcc, clAtlasTexel(g, clMaskLayout.z, clGrid.xy, t), 0).r != 0u) return true;
+  return false;
+#else
+  return true;
 #endif
 }

@@ -5,8 +5,10 @@
 #include "grid"
 #include "masks"
 
-uniform highp sampler2D clSource; // the mask atlas being summarised
-uniform ivec4 clOccLayout;        // mask blocks per row, occupancy blocks per row, block w, block h
+uniform highp sampler2D clSource;   // the mask atlas being summarised
+uniform highp sampler2D clSourceUp; // ... from clSplit on in each block (the slice masks' coarser levels)
+uniform int clSplit;
+uniform ivec4 clOccLayout;          // mask blocks per row, occupancy blocks per row, block w, block h
 
 layout(location = 0) out highp uint clOccupancy;
 
@@ -19,7 +21,8 @@ void main() {
   int n = min(32, clCounts.y - 32 * g);
   uint bits = 0u;
   for (int j = 0; j < n; j++) {
-    vec4 v = texelFetch(clSource, clAtlasTexel(32 * g + j, clOccLayout.x, bs, local), 0);
+    ivec2 at = clAtlasTexel(32 * g + j, clOccLayout.x, bs, local);
+    vec4 v = local.x < clSplit ? texelFetch(clSource, at, 0) : texelFetch(clSourceUp, at, 0);
     if (any(notEqual(v, vec4(0.0)))) bits |= 1u << uint(j);
   }
   clOccupancy = bits;

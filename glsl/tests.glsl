@@ -27,7 +27,7 @@ bool clSphereMeetsTileCone(ivec2 t, vec4 sph) {
 
 // Test 4: the light against the box of cluster (tile t, slice sl) clipped to the sphere's
 // depth range; spots also against the sphere around that box (Wronski 2016).
-// slopes = clTileSlopes(t), depths = clSliceDepthRange(sl), hoisted by the caller.
+// slopes = clTileSlopes(t), depths = the cluster's view depths (tiles.glsl clClusterSlices), hoisted by the caller.
 bool clLightMeetsCluster(vec4 slopes, vec2 depths, vec4 sph, vec2 cone, vec4 apex, vec3 axis) {
   float dc = -sph.z;
   float a = max(depths.x * (1.0 - CL_D_REL), dc - sph.w);

@@ -1,9 +1,9 @@
 #version 300 es
 // Tile-mask fragment: keep the light's bit only where its sphere meets the tile's cone
-// (the corners of the projected rectangle usually miss).
+// (the corners of the projected rectangle usually miss). No depth test here: the forward
+// shader's mask walk (fragments outside their tile's lists) needs every light of the tile.
 #include "common"
 #include "tests"
-#include "depth"
 
 flat in vec4 vSphere;
 flat in vec4 vValue;
@@ -13,11 +13,5 @@ out vec4 clMask;
 void main() {
   ivec2 t = ivec2(gl_FragCoord.xy) - vBlock;
   if (!clSphereMeetsTileCone(t, vSphere)) discard;
-#if CL_DEPTH_CULLING
-  // the light's depths miss every depth this tile shows: it sets no bit here
-  vec2 tr = clTileDepthRange(t);
-  float dc = -vSphere.z;
-  if (dc + vSphere.w < tr.x * (1.0 - CL_D_REL) || dc - vSphere.w > tr.y * (1.0 + CL_D_REL)) discard;
-#endif
   clMask = vValue;
 }

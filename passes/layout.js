@@ -32,26 +32,43 @@ export const BOUNDS_FLOATS = 4 * BOUNDS_TEXELS;
 export const BOUNDS_PER_ROW = 256;
 
 /**
- * Cluster records (glsl/records.glsl): RGBA32UI texels, uint 0 holds the cluster's light count
- * (which may exceed the capacity: overflow), then two 16-bit light indices per uint, index k in
- * uint RECORD_HEADER_UINTS + (k >> 1), low half for even k.
+ * Cluster records (glsl/records.glsl): a record is one texel in each layer of an RGBA32UI array
+ * texture, read as a run of uints: uint 0 holds the cluster's light count (which may exceed the
+ * capacity: overflow), then two 16-bit light indices per uint, index k in uint
+ * RECORD_HEADER_UINTS + (k >> 1), low half for even k. The compact pass writes up to 8 layers
+ * at a time (one render target each), so a record of more layers takes more passes.
  */
 export const RECORD_HEADER_UINTS = 1;
-/** Light indices per record texel (4 uints of two 16-bit halves). */
+/** Light indices per record layer (4 uints of two 16-bit halves). */
 export const INDICES_PER_TEXEL = 8;
+/** Render targets one compaction pass writes at most (MAX_DRAW_BUFFERS is 8 on the engines here, at least 4 anywhere). */
+export const MAX_PASS_LAYERS = 8;
 
-/** Record texels a cluster of `capacity` indices needs. @param {number} capacity */
+/** Record layers a cluster of `capacity` indices needs. @param {number} capacity */
 export function recordTexels(capacity) {
   return Math.ceil((2 * RECORD_HEADER_UINTS + capacity) / INDICES_PER_TEXEL);
 }
 
 /**
- * Largest record capacity a device can write in one transform feedback vertex:
- * 126 with the WebGL2 minimum of 64 interleaved components.
- * @param {number} tfComponents MAX_TRANSFORM_FEEDBACK_INTERLEAVED_COMPONENTS
+ * Largest record capacity the device can hold: records have at most MAX_ARRAY_TEXTURE_LAYERS
+ * layers (256 at least in WebGL2: 2,046 lights).
+ * @param {number} maxLayers MAX_ARRAY_TEXTURE_LAYERS
  */
-export function maxCapacity(tfComponents) {
-  return Math.floor(tfComponents / 4) * INDICES_PER_TEXEL - 2 * RECORD_HEADER_UINTS;
+export function maxCapacity(maxLayers) {
+  return maxLayers * INDICES_PER_TEXEL - 2 * RECORD_HEADER_UINTS;
+}
+
+/**
+ * Depth-aware clusters refine a slice into REFINE fine slices (src/reference/grid.js), in
+ * LEVELS levels of 1, 2 .. REFINE fine slices each; slice masks hold every level.
+ */
+export const REFINE_BITS = 2;
+export const REFINE = 1 << REFINE_BITS;
+export const LEVELS = REFINE_BITS + 1;
+
+/** Where level m starts in a word's slice-mask block (glsl/masks.glsl clSliceLevelOffset). @param {number} slices @param {number} m */
+export function sliceLevelOffset(slices, m) {
+  return slices * (2 * REFINE - ((2 * REFINE) >> m));
 }
 
 /**
@@ -69,6 +86,37 @@ export function readRecordIndex(words, base, k) {
  */
 export function writeRecordIndex(words, base, k, i) {
   words[base + RECORD_HEADER_UINTS + (k >> 1)] |= i << (16 * (k & 1));
+}
+
+/**
+ * Where cluster c's record lives: cluster index c = tile + tiles * slot (src/reference/grid.js:
+ * tile = tx + tilesX * ty), slot j of tile t at texel ((t % tilesPerRow) * columns + j / 2,
+ * 2 * (t / tilesPerRow) + j % 2) of every layer (glsl/records.glsl clRecordTexel).
+ * @param {Layout} layout @param {number} tile @param {number} slot
+ */
+export function recordTexel(layout, tile, slot) {
+  return { x: (tile % layout.tilesPerRow) * layout.tileColumns + (slot >> 1), y: 2 * Math.floor(tile / layout.tilesPerRow) + (slot & 1) };
+}
+
+/**
+ * Records from cluster order (recordLayers * 4 uints a cluster) to the records texture's
+ * layers (layer-major, RGBA32UI texels), or back with `toLayers` false.
+ * @param {Layout} layout @param {Uint32Array} from @param {boolean} toLayers
+ */
+export function convertRecords(layout, from, toLayers) {
+  const L = layout.recordLayers, W = layout.recordWidth, H = layout.recordHeight, stride = 4 * L;
+  const out = new Uint32Array(toLayers ? W * H * L * 4 : layout.clusters * stride);
+  for (let c = 0; c < layout.clusters; c++) {
+    const { x, y } = recordTexel(layout, c % layout.tiles, Math.floor(c / layout.tiles));
+    for (let k = 0; k < L; k++) {
+      const texel = ((k * H + y) * W + x) * 4, own = c * stride + 4 * k;
+      for (let ch = 0; ch < 4; ch++) {
+        if (toLayers) out[texel + ch] = from[own + ch];
+        else out[own + ch] = from[texel + ch];
+      }
+    }
+  }
+  return out;
 }
 
 /**
@@ -96,7 +144,8 @@ export function layoutDefines(mask, capacity) {
   const d = {
     CL_LIGHT_TEXELS: LIGHT_TEXELS, CL_LIGHTS_PER_ROW: LIGHTS_PER_ROW, CL_SPOT_TEST: SPOT_TEST,
     CL_BOUNDS_TEXELS: BOUNDS_TEXELS, CL_BOUNDS_PER_ROW: BOUNDS_PER_ROW,
-    CL_RECORD_HEADER_UINTS: RECORD_HEADER_UINTS, CL_RECORD_TEXELS: recordTexels(capacity), CL_CAPACITY: capacity,
+    CL_RECORD_HEADER_UINTS: RECORD_HEADER_UINTS, CL_RECORD_LAYERS: recordTexels(capacity), CL_CAPACITY: capacity,
+    CL_REFINE: REFINE, CL_REFINE_BITS: REFINE_BITS, CL_LEVELS: LEVELS,
     CL_BITS: mask.bits, CL_MASK_FLOAT: mask.float,
   };
   BOUNDS_RECORD.forEach((name, k) => { d[`CL_BOUNDS_${name.toUpperCase()}`] = k; });
@@ -128,18 +177,24 @@ export function atlas(what, blockW, blockH, blocks, maxSize, advice) {
  * @typedef {object} Layout
  * @property {number} tilesX
  * @property {number} tilesY
- * @property {number} slices
- * @property {number} clusters
+ * @property {number} tiles
+ * @property {number} slices clusters per tile
+ * @property {number} fineSlices REFINE * slices
+ * @property {number} clusters tiles * slices
  * @property {number} bitsPerTexel lights per mask texel
  * @property {number} words mask texels per tile for maxLights
  * @property {number} groups occupancy groups (32 words each) for maxLights
+ * @property {number} sliceBlock texels of one word's slice masks, every level
  * @property {{perRow: number, width: number, height: number}} tileMask
  * @property {{perRow: number, width: number, height: number}} sliceMask
  * @property {{perRow: number, width: number, height: number}} tileOcc
  * @property {{perRow: number, width: number, height: number}} sliceOcc
- * @property {number} recordTexels uvec4 per cluster record
  * @property {number} capacity light indices a record holds
- * @property {number} recordsPerRow
+ * @property {number} recordLayers layers of a record
+ * @property {number} passLayers layers one compaction pass writes
+ * @property {number} passes compaction passes (the last may write fewer layers)
+ * @property {number} tilesPerRow tiles per row of the records texture
+ * @property {number} tileColumns texel columns of a tile's records (two rows: glsl/records.glsl)
  * @property {number} recordWidth
  * @property {number} recordHeight
  * @property {number} storeHeight rows of the light store
@@ -147,56 +202,73 @@ export function atlas(what, blockW, blockH, blocks, maxSize, advice) {
  */
 
 /**
- * @param {{width: number, height: number, tileSize: number, slices: number, maxLights: number,
- *          capacity: number, mask: MaskFormatInfo, maxTextureSize: number, maxTfComponents: number}} p
+ * @param {{width: number, height: number, tileSize: number, slices: number, maxLights: number, capacity: number,
+ *          mask: MaskFormatInfo, maxTextureSize: number, maxDrawBuffers: number, maxLayers: number, occupancy?: boolean, depthCulling?: boolean,
+ *          memoryBudget?: number}} p memoryBudget: bytes the structures may take (default: no limit)
  * @returns {Layout}
  */
 export function computeLayout(p) {
-  const tilesX = Math.ceil(p.width / p.tileSize), tilesY = Math.ceil(p.height / p.tileSize);
-  const clusters = tilesX * tilesY * p.slices;
+  const tilesX = Math.ceil(p.width / p.tileSize), tilesY = Math.ceil(p.height / p.tileSize), tiles = tilesX * tilesY;
   const bitsPerTexel = 4 * p.mask.bits;
   const words = Math.ceil(p.maxLights / bitsPerTexel);
   const groups = Math.ceil(words / 32);
   const M = p.maxTextureSize;
   const advice = 'use a larger tileSize, fewer slices, fewer maxLights or the "float" mask format';
-  const texels = recordTexels(p.capacity);
-  if (p.capacity > maxCapacity(p.maxTfComponents)) {
-    throw new RangeError(`maxLightsPerCluster=${p.capacity} needs ${texels * 4} transform feedback components, ` +
-      `this device allows MAX_TRANSFORM_FEEDBACK_INTERLEAVED_COMPONENTS=${p.maxTfComponents}: ` +
-      `maxLightsPerCluster must be at most ${maxCapacity(p.maxTfComponents)}`);
+  const layers = recordTexels(p.capacity);
+  if (p.capacity > maxCapacity(p.maxLayers)) {
+    throw new RangeError(`maxLightsPerCluster=${p.capacity} needs ${layers} record layers, this device allows ` +
+      `MAX_ARRAY_TEXTURE_LAYERS=${p.maxLayers}: maxLightsPerCluster must be at most ${maxCapacity(p.maxLayers)}`);
   }
-  const recordsPerRow = Math.floor(Math.min(M, 4096) / texels);
-  const recordHeight = Math.ceil(clusters / recordsPerRow);
+  const passLayers = Math.max(1, Math.min(MAX_PASS_LAYERS, p.maxDrawBuffers, layers));
+  const tileColumns = Math.ceil(p.slices / 2);
+  const tilesPerRow = Math.floor(Math.min(M, 4096) / tileColumns);
+  if (tilesPerRow < 1) throw new RangeError(`slices=${p.slices}: a tile's records need ${tileColumns} texels in a row, more than MAX_TEXTURE_SIZE=${M}`);
+  const recordHeight = 2 * Math.ceil(tiles / tilesPerRow);
   if (recordHeight > M) {
-    throw new RangeError(`cluster records: ${clusters} clusters need ${recordHeight} rows, more than MAX_TEXTURE_SIZE=${M}; ${advice}`);
+    throw new RangeError(`cluster records: ${tiles} tiles need ${recordHeight} rows, more than MAX_TEXTURE_SIZE=${M}; use a larger tileSize or fewer slices`);
   }
-  return {
-    tilesX, tilesY, slices: p.slices, clusters, bitsPerTexel, words, groups,
+  const sliceBlock = p.slices * (2 * REFINE - 1);
+  const layout = {
+    tilesX, tilesY, tiles, slices: p.slices, fineSlices: REFINE * p.slices, clusters: tiles * p.slices, bitsPerTexel, words, groups, sliceBlock,
     tileMask: atlas('tile mask', tilesX, tilesY, words, M, advice),
-    sliceMask: atlas('slice mask', p.slices, 1, words, M, advice),
+    sliceMask: atlas('slice mask', sliceBlock, 1, words, M, advice),
     tileOcc: atlas('tile occupancy', tilesX, tilesY, groups, M, advice),
-    sliceOcc: atlas('slice occupancy', p.slices, 1, groups, M, advice),
-    recordTexels: texels, capacity: p.capacity, recordsPerRow, recordWidth: recordsPerRow * texels, recordHeight,
+    sliceOcc: atlas('slice occupancy', sliceBlock, 1, groups, M, advice),
+    capacity: p.capacity, recordLayers: layers, passLayers, passes: Math.ceil(layers / passLayers),
+    tilesPerRow, tileColumns, recordWidth: tilesPerRow * tileColumns, recordHeight,
     storeHeight: Math.ceil(p.maxLights / LIGHTS_PER_ROW), boundsHeight: Math.ceil(p.maxLights / BOUNDS_PER_ROW),
   };
+  if (p.memoryBudget !== undefined) {
+    const m = memoryOf(layout, p.mask, p.occupancy ?? true, p.depthCulling ?? false);
+    if (m.total > p.memoryBudget) {
+      const mb = (/** @type {number} */ b) => `${(b / 1048576).toFixed(1)} MB`;
+      const parts = Object.entries(m).filter(([k, v]) => k !== 'total' && v > 0).sort((a, b) => b[1] - a[1]).map(([k, v]) => `${k} ${mb(v)}`);
+      throw new RangeError(`${p.width}x${p.height} with ${tiles} tiles of ${p.tileSize} px, ${p.slices} slices and ${p.capacity} lights per cluster needs ` +
+        `${mb(m.total)} of GPU memory (${parts.join(', ')}), more than memoryBudget=${mb(p.memoryBudget)}: ` +
+        'use a larger tileSize, fewer slices or a smaller maxLightsPerCluster, or raise the memoryBudget option');
+    }
+  }
+  return layout;
 }
 
 /**
  * Bytes of every GPU structure (what the README's memory numbers are made of).
- * @param {Layout} layout @param {MaskFormatInfo} mask @param {boolean} occupancy
+ * @param {Layout} layout @param {MaskFormatInfo} mask @param {boolean} occupancy @param {boolean} depthCulling
  */
-export function memoryOf(layout, mask, occupancy) {
+export function memoryOf(layout, mask, occupancy, depthCulling) {
   /** @param {{width: number, height: number}} a @param {number} bpt */
   const tex = (a, bpt) => a.width * a.height * bpt;
-  const records = layout.recordWidth * layout.recordHeight * 16;
+  const recordTexels = layout.recordWidth * layout.recordHeight;
   const bounds = BOUNDS_TEXELS * BOUNDS_PER_ROW * layout.boundsHeight * 16;
   const m = {
     lightStore: LIGHT_TEXELS * LIGHTS_PER_ROW * layout.storeHeight * 16,
     bounds: 2 * bounds, // transform feedback buffer + texture copy
     tileMask: tex(layout.tileMask, mask.bytesPerTexel),
-    sliceMask: tex(layout.sliceMask, mask.bytesPerTexel),
+    sliceMask: 2 * tex(layout.sliceMask, mask.bytesPerTexel), // level 0 and the coarser levels (passes/sliceLevels.js)
     occupancy: occupancy ? tex(layout.tileOcc, 4) + tex(layout.sliceOcc, 4) : 0,
-    records: 2 * records, // transform feedback buffer + texture copy
+    tiles: depthCulling ? layout.tiles * 16 : 0,
+    // every layer, and the count layer's copy that later passes read
+    records: recordTexels * 16 * (layout.recordLayers + (layout.passes > 1 ? 1 : 0)),
   };
   return { ...m, total: Object.values(m).reduce((a, b) => a + b, 0) };
 }

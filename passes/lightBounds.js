@@ -21,7 +21,7 @@ export function createLightBoundsPass(gl, ctx) {
   const program = buildProgram(gl, tracker, {
     pass: 'lightBounds', vert: 'lightBounds.vert', frag: 'discard.frag', sources: ctx.sources, defines: ctx.defines, varyings: VARYINGS,
   });
-  const locs = frameLocations(gl, program, ['clLights', 'clSlicingTex']);
+  const locs = frameLocations(gl, program, ['clLights']);
   const vao = tracker.vertexArray();
   const target = feedbackTarget(gl, tracker, rows * BOUNDS_PER_ROW * BOUNDS_FLOATS * 4);
   const texture = storageTexture(gl, tracker, gl.RGBA32F, BOUNDS_TEXELS * BOUNDS_PER_ROW, rows);
@@ -35,12 +35,12 @@ export function createLightBoundsPass(gl, ctx) {
     resize() {},
     /**
      * @param {import('../glsl/frameUniforms.js').FrameUniforms} u
-     * @param {WebGLTexture} lights the light store this frame @param {number} count @param {WebGLTexture} slicingTexture (depth culling)
+     * @param {WebGLTexture} lights the light store this frame @param {number} count
      */
-    run(u, lights, count, slicingTexture) {
+    run(u, lights, count) {
       gl.useProgram(program);
       applyFrame(gl, locs, u);
-      bindTextures(gl, [[locs.clLights, lights], [locs.clSlicingTex, slicingTexture]]);
+      bindTextures(gl, [[locs.clLights, lights]]);
       gl.bindVertexArray(vao);
       withFeedback(gl, target, () => gl.drawArrays(gl.POINTS, 0, count));
       gl.bindVertexArray(null);

@@ -1,6 +1,6 @@
 // Pass lightRaster: every visible light draws one quad into the tile-mask atlas (its tile
 // rectangle, trimmed per tile by a sphere-vs-tile-cone test) and one into the slice-mask atlas
-// (its slice range). ONE/ONE blending of distinct powers of two is an exact bitwise OR because
+// (its fine-slice range; passes/sliceLevels.js derives the coarser levels). ONE/ONE blending of distinct powers of two is an exact bitwise OR because
 // each (light, texel) pair is written at most once; maskSelfTest.js checks that on the device
 // with this pass's own quad code (glsl/maskQuad.glsl).
 
@@ -21,7 +21,7 @@ export function createLightRasterPass(gl, ctx) {
     sources: ctx.sources, defines: { ...ctx.defines, CL_SLICE_MASK: slice },
   });
   const programs = [build(false), build(true)];
-  const locs = programs.map((p) => frameLocations(gl, p, ['clBounds', 'clRasterLayout', 'clTarget', 'clTileDepth', 'clSlicingTex']));
+  const locs = programs.map((p) => frameLocations(gl, p, ['clBounds', 'clRasterLayout', 'clTarget']));
   const vao = tracker.vertexArray();
   const targets = targetSet(gl, tracker);
 
@@ -34,13 +34,12 @@ export function createLightRasterPass(gl, ctx) {
     resize(layout) {
       targets.release();
       targets.add(mask.internalFormat, layout.tileMask.width, layout.tileMask.height, [layout.tileMask.perRow, layout.tilesX, layout.tilesY, 0]);
-      targets.add(mask.internalFormat, layout.sliceMask.width, layout.sliceMask.height, [layout.sliceMask.perRow, layout.slices, 1, 0]);
+      targets.add(mask.internalFormat, layout.sliceMask.width, layout.sliceMask.height, [layout.sliceMask.perRow, layout.sliceBlock, 1, 0]);
     },
     /**
      * @param {import('../glsl/frameUniforms.js').FrameUniforms} u @param {WebGLTexture} bounds @param {number} count
-     * @param {{tileDepth: WebGLTexture, slicingTexture: WebGLTexture}} depth (depth culling)
      */
-    run(u, bounds, count, depth) {
+    run(u, bounds, count) {
       gl.bindVertexArray(vao);
       gl.blendEquation(gl.FUNC_ADD);
       gl.blendFunc(gl.ONE, gl.ONE);
@@ -52,7 +51,7 @@ export function createLightRasterPass(gl, ctx) {
         gl.enable(gl.BLEND);
         gl.useProgram(programs[k]);
         applyFrame(gl, locs[k], u);
-        bindTextures(gl, [[locs[k].clBounds, bounds], [locs[k].clTileDepth, depth.tileDepth], [locs[k].clSlicingTex, depth.slicingTexture]]);
+        bindTextures(gl, [[locs[k].clBounds, bounds]]);
         gl.uniform4iv(locs[k].clRasterLayout, t.layout);
         gl.uniform2f(locs[k].clTarget, t.w, t.h);
         gl.drawArrays(gl.TRIANGLES, 0, 6 * count);

@@ -4,6 +4,7 @@
 
 import { buildProgram } from '../gl/program.js';
 import { targetSet } from '../gl/targets.js';
+import { bindTextures } from '../gl/textures.js';
 import { applyFrame, frameLocations } from './frame.js';
 
 /**
@@ -15,7 +16,7 @@ export function createOccupancyPass(gl, ctx) {
   const program = ctx.enabled ? buildProgram(gl, tracker, {
     pass: 'occupancy', vert: 'fullscreen.vert', frag: 'occupancy.frag', sources: ctx.sources, defines: ctx.defines,
   }) : null;
-  const locs = program ? frameLocations(gl, program, ['clSource', 'clOccLayout']) : {};
+  const locs = program ? frameLocations(gl, program, ['clSource', 'clSourceUp', 'clSplit', 'clOccLayout']) : {};
   const vao = tracker.vertexArray();
   const targets = targetSet(gl, tracker);
 
@@ -30,24 +31,24 @@ export function createOccupancyPass(gl, ctx) {
         return;
       }
       targets.add(gl.R32UI, layout.tileOcc.width, layout.tileOcc.height, [layout.tileMask.perRow, layout.tileOcc.perRow, layout.tilesX, layout.tilesY]);
-      targets.add(gl.R32UI, layout.sliceOcc.width, layout.sliceOcc.height, [layout.sliceMask.perRow, layout.sliceOcc.perRow, layout.slices, 1]);
+      targets.add(gl.R32UI, layout.sliceOcc.width, layout.sliceOcc.height, [layout.sliceMask.perRow, layout.sliceOcc.perRow, layout.sliceBlock, 1]);
     },
     /**
      * @param {import('../glsl/frameUniforms.js').FrameUniforms} u
-     * @param {WebGLTexture} tileMask @param {WebGLTexture} sliceMask
+     * @param {WebGLTexture} tileMask @param {WebGLTexture} sliceMask @param {WebGLTexture} sliceLevels the coarser slice levels
+     * @param {number} fineSlices where the coarser levels start in a slice block
      */
-    run(u, tileMask, sliceMask) {
+    run(u, tileMask, sliceMask, sliceLevels, fineSlices) {
       if (!program) return;
       gl.useProgram(program);
       applyFrame(gl, locs, u);
       gl.bindVertexArray(vao);
-      [tileMask, sliceMask].forEach((src, k) => {
+      [[tileMask, tileMask, 1 << 30], [sliceMask, sliceLevels, fineSlices]].forEach(([src, up, split], k) => {
         const t = targets.list[k];
         gl.bindFramebuffer(gl.FRAMEBUFFER, t.fb);
         gl.viewport(0, 0, t.w, t.h);
-        gl.activeTexture(gl.TEXTURE0);
-        gl.bindTexture(gl.TEXTURE_2D, src);
-        gl.uniform1i(locs.clSource, 0);
+        bindTextures(gl, [[locs.clSource, /** @type {WebGLTexture} */ (src)], [locs.clSourceUp, /** @type {WebGLTexture} */ (up)]]);
+        gl.uniform1i(locs.clSplit, /** @type {number} */ (split));
         gl.uniform4iv(locs.clOccLayout, t.layout);
         gl.drawArrays(gl.TRIANGLES, 0, 3);
       });

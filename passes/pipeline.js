@@ -6,12 +6,13 @@ import { CapabilityError } from '../gl/errors.js';
 import { sources } from '../glsl/manifest.js';
 import { createCompactPass } from './compact.js';
 import { createDepthBoundsPass } from './depthBounds.js';
-import { layoutDefines, maskFormatInfo, recordTexels } from './layout.js';
+import { layoutDefines, maskFormatInfo } from './layout.js';
 import { createLightBoundsPass } from './lightBounds.js';
 import { createLightRasterPass } from './lightRaster.js';
 import { maskSelfTest } from './maskSelfTest.js';
 import { createOccupancyPass } from './occupancy.js';
 import { createFinishTimers } from './finishTimers.js';
+import { createSliceLevelsPass } from './sliceLevels.js';
 import { createPassTimers } from './timers.js';
 
 /**
@@ -32,8 +33,10 @@ import { createPassTimers } from './timers.js';
  */
 
 /**
- * Records (and, when a cluster overflows, the masks the shader then walks) made on the CPU.
- * @typedef {{records: Uint32Array, rows: number, overflowed: number, masks: {tile: ArrayBufferView, slice: ArrayBufferView} | null}} CpuLists
+ * Records (and, when a cluster overflows, the masks the shader then walks) made on the CPU:
+ * `records` cluster by cluster (recordLayers * 4 uints each, cluster index order), `layers` the
+ * same laid out as the records texture's layers.
+ * @typedef {{records: Uint32Array, layers: Uint32Array, overflowed: number, masks: {tile: ArrayBufferView, slice: ArrayBufferView} | null}} CpuLists
  */
 
 /**
@@ -63,10 +66,11 @@ export function createPipeline(gl, tracker, o) {
   const ctx = { tracker, sources, defines };
   const bounds = createLightBoundsPass(gl, { ...ctx, maxLights: o.maxLights });
   const raster = createLightRasterPass(gl, { ...ctx, mask });
+  const levels = createSliceLevelsPass(gl, { ...ctx, mask });
   const occupancy = createOccupancyPass(gl, { ...ctx, enabled: o.occupancy });
-  const compact = createCompactPass(gl, { ...ctx, recordTexels: recordTexels(o.capacity) });
+  const compact = createCompactPass(gl, ctx);
   const depthPass = createDepthBoundsPass(gl, { ...ctx, enabled: o.depthCulling !== 'off' });
-  const passes = [depthPass, bounds, raster, occupancy, compact];
+  const passes = [depthPass, bounds, raster, levels, occupancy, compact];
   const timers = o.gpuTimers === 'finish' ? createFinishTimers(gl, tracker) : createPassTimers(gl, tracker, o.gpuTimers);
   /** @type {import('./layout.js').Layout | null} */ let layout = null;
 
@@ -85,19 +89,25 @@ export function createPipeline(gl, tracker, o) {
     gl.texSubImage2D(gl.TEXTURE_2D, 0, 0, 0, w, h, format, type, data);
     gl.bindTexture(gl.TEXTURE_2D, null);
   }
+  /** Every layer of the records (CPU lists: layer-major uints, passes/layout.js). @param {Uint32Array} layers */
+  function uploadRecords(layers) {
+    const l = /** @type {import('./layout.js').Layout} */ (layout);
+    gl.bindTexture(gl.TEXTURE_2D_ARRAY, compact.texture);
+    gl.texSubImage3D(gl.TEXTURE_2D_ARRAY, 0, 0, 0, 0, l.recordWidth, l.recordHeight, l.recordLayers, gl.RGBA_INTEGER, gl.UNSIGNED_INT, layers);
+    gl.bindTexture(gl.TEXTURE_2D_ARRAY, null);
+  }
 
   return {
     format, mask, selfTest, defines, timers,
     get records() { return compact.texture; },
-    get recordsBuffer() { return compact.buffer; },
     get boundsBuffer() { return bounds.buffer; },
     get tileMask() { return raster.tileMask; },
     get sliceMask() { return raster.sliceMask; },
     get tileOcc() { return occupancy.tileOcc; },
     get sliceOcc() { return occupancy.sliceOcc; },
-    get tileDepth() { return depthPass.tileDepth; },
-    get slicingTexture() { return depthPass.slicingTexture; },
-    get depthFramebuffers() { return depthPass.framebuffers; },
+    get tiles() { return depthPass.tiles; },
+    get tilesFramebuffer() { return depthPass.framebuffer; },
+    get layout() { return layout; },
     /** @param {import('./layout.js').Layout} l */
     resize(l) {
       layout = l;
@@ -113,12 +123,13 @@ export function createPipeline(gl, tracker, o) {
       step('upload', () => lights.upload());
       if (o.depthCulling !== 'off') step('depthBounds', () => depthPass.run(u, frame.depth));
       if (frame.count > 0) {
-        const d = { tileDepth: depthPass.tileDepth, slicingTexture: depthPass.slicingTexture };
-        step('lightBounds', () => bounds.run(u, lights.texture(), frame.count, d.slicingTexture));
-        step('lightRaster', () => raster.run(u, bounds.texture, frame.count, d));
-        step('occupancy', () => occupancy.run(u, raster.tileMask, raster.sliceMask));
-        step('compact', () => compact.run(u, frame.clusters, {
-          tileMask: raster.tileMask, sliceMask: raster.sliceMask, tileOcc: occupancy.tileOcc, sliceOcc: occupancy.sliceOcc, bounds: bounds.texture, ...d,
+        step('lightBounds', () => bounds.run(u, lights.texture(), frame.count));
+        step('lightRaster', () => raster.run(u, bounds.texture, frame.count));
+        step('sliceLevels', () => levels.run(u, raster.sliceMask));
+        step('occupancy', () => occupancy.run(u, raster.tileMask, raster.sliceMask, levels.texture, /** @type {any} */ (layout).fineSlices));
+        step('compact', () => compact.run(u, {
+          tileMask: raster.tileMask, sliceMask: raster.sliceMask, sliceLevels: levels.texture, tileOcc: occupancy.tileOcc, sliceOcc: occupancy.sliceOcc,
+          bounds: bounds.texture, tiles: depthPass.tiles,
         }));
       }
       timers.end();
@@ -133,13 +144,13 @@ export function createPipeline(gl, tracker, o) {
       // The CPU knows no depths: the slicing texture gets the uniform slicing the records use.
       if (o.depthCulling !== 'off') step('depthBounds', () => depthPass.run(frame.uniforms, null));
       step('upload', () => {
-        upload(compact.texture, l.recordWidth, made.rows, gl.RGBA_INTEGER, gl.UNSIGNED_INT, made.records);
+        uploadRecords(made.layers);
         if (made.masks) {
           upload(raster.tileMask, l.tileMask.width, l.tileMask.height, gl.RGBA, mask.type, made.masks.tile);
           upload(raster.sliceMask, l.sliceMask.width, l.sliceMask.height, gl.RGBA, mask.type, made.masks.slice);
         }
       });
-      if (made.masks) step('occupancy', () => occupancy.run(frame.uniforms, raster.tileMask, raster.sliceMask));
+      if (made.masks) step('occupancy', () => occupancy.run(frame.uniforms, raster.tileMask, raster.sliceMask, levels.texture, l.fineSlices));
       timers.end();
     },
     dispose() {

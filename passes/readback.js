@@ -3,7 +3,7 @@
 // signalled. Never called from update(); never stalls the frame.
 
 import { StateError } from '../gl/errors.js';
-import { BOUNDS_FLOATS, BOUNDS_RECORD, readRecordIndex } from './layout.js';
+import { BOUNDS_FLOATS, BOUNDS_RECORD, convertRecords, readRecordIndex } from './layout.js';
 
 /**
  * @param {WebGL2RenderingContext} gl @param {import('../gl/tracker.js').Tracker} tracker
@@ -68,16 +68,62 @@ export async function readTargetAsync(gl, tracker, fb, w, h) {
 }
 
 /**
- * Decode cluster records (glsl/records.glsl layout) into counts and index lists.
- * @param {Uint32Array} words raw buffer @param {number} clusters @param {number} recordTexels @param {number} capacity
+ * Read the records (every layer of the RGBA32UI array texture) asynchronously, in cluster order
+ * (passes/layout.js convertRecords).
+ * @param {WebGL2RenderingContext} gl @param {import('../gl/tracker.js').Tracker} tracker
+ * @param {WebGLTexture} records @param {import('./layout.js').Layout} layout
+ * @returns {Promise<Uint32Array>}
  */
-export function decodeRecords(words, clusters, recordTexels, capacity) {
-  const stride = recordTexels * 4;
+export async function readRecordsAsync(gl, tracker, records, layout) {
+  const W = layout.recordWidth, H = layout.recordHeight, layerBytes = W * H * 16;
+  const readFb = gl.getParameter(gl.READ_FRAMEBUFFER_BINDING), pack = gl.getParameter(gl.PIXEL_PACK_BUFFER_BINDING);
+  const pbo = tracker.buffer(), fb = tracker.framebuffer();
+  gl.bindBuffer(gl.PIXEL_PACK_BUFFER, pbo);
+  gl.bufferData(gl.PIXEL_PACK_BUFFER, layerBytes * layout.recordLayers, gl.STREAM_READ);
+  gl.bindFramebuffer(gl.READ_FRAMEBUFFER, fb);
+  const rowLength = gl.getParameter(gl.PACK_ROW_LENGTH); // (debug path: this query may wait)
+  gl.pixelStorei(gl.PACK_ROW_LENGTH, 0);
+  for (let k = 0; k < layout.recordLayers; k++) {
+    gl.framebufferTextureLayer(gl.READ_FRAMEBUFFER, gl.COLOR_ATTACHMENT0, records, 0, k);
+    gl.readPixels(0, 0, W, H, gl.RGBA_INTEGER, gl.UNSIGNED_INT, k * layerBytes);
+  }
+  gl.pixelStorei(gl.PACK_ROW_LENGTH, rowLength);
+  gl.bindFramebuffer(gl.READ_FRAMEBUFFER, readFb);
+  gl.bindBuffer(gl.PIXEL_PACK_BUFFER, pack);
+  tracker.release(fb);
+  try {
+    return convertRecords(layout, await readBufferAsync(gl, tracker, pbo, layerBytes * layout.recordLayers), false);
+  } finally {
+    tracker.release(pbo);
+  }
+}
+
+/**
+ * Decode the tile texture of depth-aware culling (glsl/tiles.glsl) into grid.js TileClusters.
+ * @param {Uint32Array} words @param {number} tiles
+ * @returns {{lo: number, hi: number, s0: number, s1: number, m: number, n: number}[]}
+ */
+export function decodeTiles(words, tiles) {
+  const f = new Float32Array(words.buffer, words.byteOffset, words.length);
+  return Array.from({ length: tiles }, (_, t) => {
+    const z = words[4 * t + 2], hi = f[4 * t + 1];
+    return { lo: f[4 * t], hi: hi >= 3e38 ? Infinity : hi, s0: z & 0xfff, s1: (z >> 12) & 0xfff, m: z >>> 24, n: words[4 * t + 3] };
+  });
+}
+
+/**
+ * Decode cluster records (cluster order, glsl/records.glsl layout) into counts and index lists.
+ * Slots a tile does not use (j >= n: depth-aware culling) hold no cluster and read 0.
+ * @param {Uint32Array} words @param {number} clusters @param {number} recordLayers @param {number} capacity
+ * @param {{tiles: number, n: (t: number) => number}} [used] clusters each tile uses (default: all)
+ */
+export function decodeRecords(words, clusters, recordLayers, capacity, used) {
+  const stride = recordLayers * 4;
   const counts = new Uint32Array(clusters);
   /** @type {number[][]} */ const lists = [];
   let sum = 0, max = 0, overflowed = 0, nonEmpty = 0;
   for (let c = 0; c < clusters; c++) {
-    const base = c * stride, n = words[base];
+    const base = c * stride, n = !used || Math.floor(c / used.tiles) < used.n(c % used.tiles) ? words[base] : 0;
     counts[c] = n;
     const kept = Math.min(n, capacity), list = new Array(kept);
     for (let k = 0; k < kept; k++) list[k] = readRecordIndex(words, base, k);

@@ -8,17 +8,19 @@ import { applyFrame, frameLocations } from '../passes/frame.js';
 /**
  * The chunk's sampler uniforms, in the order bindUniforms() assigns units, and which texture
  * each one samples: the light source's, or the pipeline's (passes/pipeline.js getters).
- * clSlicingTex exists only with depth-aware culling.
+ * clTiles exists only with depth-aware culling.
  */
 const TEXTURES = Object.freeze({
   clLights: 'lights', clRecords: 'records', clTileMask: 'tileMask', clSliceMask: 'sliceMask',
-  clTileOcc: 'tileOcc', clSliceOcc: 'sliceOcc', clSlicingTex: 'slicingTexture',
+  clTileOcc: 'tileOcc', clSliceOcc: 'sliceOcc', clTiles: 'tiles',
 });
+/** The one array texture among them (glsl/records.glsl); the others are 2D. */
+const ARRAY_TEXTURES = new Set(['clRecords']);
 
 /**
- * The chunk's textures of one frame, by sampler name (clSlicingTex only with depth culling).
+ * The chunk's textures of one frame, by sampler name (clTiles only with depth culling).
  * @typedef {{clLights: WebGLTexture, clRecords: WebGLTexture, clTileMask: WebGLTexture, clSliceMask: WebGLTexture,
- *            clTileOcc: WebGLTexture, clSliceOcc: WebGLTexture, clSlicingTex?: WebGLTexture}} ChunkTextures
+ *            clTileOcc: WebGLTexture, clSliceOcc: WebGLTexture, clTiles?: WebGLTexture}} ChunkTextures
  */
 
 /**
@@ -27,7 +29,7 @@ const TEXTURES = Object.freeze({
  * @returns {string[]}
  */
 export function chunkTextures(depthCulling) {
-  return Object.keys(TEXTURES).filter((n) => depthCulling || n !== 'clSlicingTex');
+  return Object.keys(TEXTURES).filter((n) => depthCulling || n !== 'clTiles');
 }
 
 /**
@@ -68,7 +70,7 @@ export function bindChunkUniforms(gl, program, values, cache, firstUnit, texture
   let unit = firstUnit;
   for (const n of textures) {
     gl.activeTexture(gl.TEXTURE0 + unit);
-    gl.bindTexture(gl.TEXTURE_2D, values[n]);
+    gl.bindTexture(ARRAY_TEXTURES.has(n) ? gl.TEXTURE_2D_ARRAY : gl.TEXTURE_2D, values[n]);
     gl.uniform1i(locs[n], unit);
     unit++;
   }

@@ -41,9 +41,10 @@ export function createClusteredLighting(gl, options) {
   if (!isWebGL2(gl)) {
     throw new TypeError(`gl=${check.show(gl)}, must be a WebGL2RenderingContext (WebGL1 has no transform feedback or integer textures)`);
   }
-  const maxTf = gl.getParameter(gl.MAX_TRANSFORM_FEEDBACK_INTERLEAVED_COMPONENTS);
   const maxTex = gl.getParameter(gl.MAX_TEXTURE_SIZE);
-  const o = parseOptions(options, maxTf);
+  const maxLayers = gl.getParameter(gl.MAX_ARRAY_TEXTURE_LAYERS);
+  const maxDrawBuffers = Math.min(gl.getParameter(gl.MAX_DRAW_BUFFERS), gl.getParameter(gl.MAX_COLOR_ATTACHMENTS));
+  const o = parseOptions(options, maxLayers);
   const { maxLights, tileSize, slices, capacity, occupancy, depthCulling } = o;
   let culling = o.culling, lodPixels = o.lodPixels;
 
@@ -86,7 +87,8 @@ export function createClusteredLighting(gl, options) {
 
   /** @param {number} w @param {number} h */
   function layoutFor(w, h) {
-    return computeLayout({ width: w, height: h, tileSize, slices, maxLights, capacity, mask: pipe.mask, maxTextureSize: maxTex, maxTfComponents: maxTf });
+    return computeLayout({ width: w, height: h, tileSize, slices, maxLights, capacity, mask: pipe.mask, maxTextureSize: maxTex, maxDrawBuffers, maxLayers,
+      occupancy, depthCulling: depthCulling !== 'off', memoryBudget: o.memoryBudget });
   }
 
   function alive() {
@@ -290,7 +292,7 @@ export function createClusteredLighting(gl, options) {
     /** Names of the chunk's sampler uniforms (for applications that assign units themselves). */
     textureUniforms: textureNames,
 
-    ...debugReadback(gl, tracker, () => ({ pipe, grid, layout, capacity, culling, frame: frames, lightCount: lastCount, cpuRecordWords }), alive),
+    ...debugReadback(gl, tracker, () => ({ pipe, grid, layout, capacity, culling, depthCulling: depthCulling !== 'off', frame: frames, lightCount: lastCount, cpuRecordWords }), alive),
 
     /**
      * Run a depth pre-pass into the module's own depth texture (the shaded viewport's size):
@@ -346,8 +348,8 @@ export function createClusteredLighting(gl, options) {
         maskFormat: pipe.format, selfTest: { ...pipe.selfTest }, capacity, maxLights, occupancy, culling,
         gpuTimers: pipe.timers.available, framesSkipped: skipped,
         grid: layout ? { tilesX: layout.tilesX, tilesY: layout.tilesY, slices, tileSize, clusters: layout.clusters } : null,
-        memory: layout ? memoryOf(layout, pipe.mask, occupancy) : null,
-        limits: { MAX_TEXTURE_SIZE: maxTex, MAX_TRANSFORM_FEEDBACK_INTERLEAVED_COMPONENTS: maxTf },
+        memory: layout ? memoryOf(layout, pipe.mask, occupancy, depthCulling !== 'off') : null,
+        limits: { MAX_TEXTURE_SIZE: maxTex, MAX_ARRAY_TEXTURE_LAYERS: maxLayers, MAX_DRAW_BUFFERS: maxDrawBuffers },
         liveObjects: tracker.live(),
       };
     },

@@ -1,39 +1,30 @@
 // The "cpu" culling mode, the classic approach kept for comparison: the float64 reference culler
-// builds every cluster's record on the CPU each frame and the pipeline uploads it. Shading is
-// unchanged (the same records texture, the same chunk). When a cluster overflows its record, the
-// CPU also builds the tile and slice masks the shader's fallback walks, so no light is dropped.
+// builds every cluster's list on the CPU each frame (the plain clusters: the CPU sees no depth)
+// and the pipeline uploads the records. Shading is unchanged (the same records texture, the same
+// chunk). When a cluster overflows its record, the CPU also builds the tile and slice masks the
+// shader's fallback walks, so no light is dropped here either.
 
-import { writeRecordIndex } from '../passes/layout.js';
-import { lightBounds, lightMeetsCluster, sphereMeetsCone, tileCone } from './reference/bounds.js';
-import { clusterIndex } from './reference/grid.js';
+import { convertRecords, writeRecordIndex } from '../passes/layout.js';
+import { lightBounds, sphereMeetsCone, tileCone } from './reference/bounds.js';
+import { referenceCull } from './reference/culler.js';
 
 /**
- * Records in the GPU layout (glsl/records.glsl), rows padded to the records texture width.
+ * Records in cluster order (recordLayers * 4 uints each, glsl/records.glsl).
  * @param {import('./reference/grid.js').Grid} g @param {import('../passes/layout.js').Layout} layout
  * @param {import('./reference/bounds.js').ViewLight[]} lights @param {number} capacity
  */
 export function cpuRecords(g, layout, lights, capacity) {
-  const stride = layout.recordTexels * 4;
-  const rows = Math.ceil(g.clusterCount / layout.recordsPerRow);
-  const records = new Uint32Array(layout.recordWidth * rows * 4);
-  /** @type {(ReturnType<typeof tileCone> | undefined)[]} */ const cones = [];
-  lights.forEach((l, i) => {
-    const b = lightBounds(g, l);
-    if (!b.visible) return;
-    for (let ty = b.ty0; ty <= b.ty1; ty++) for (let tx = b.tx0; tx <= b.tx1; tx++) {
-      const t = tx + g.tilesX * ty;
-      if (!sphereMeetsCone(cones[t] || (cones[t] = tileCone(g, tx, ty)), l)) continue;
-      for (let s = b.s0; s <= b.s1; s++) {
-        if (!lightMeetsCluster(g, tx, ty, s, l)) continue;
-        const o = clusterIndex(g, tx, ty, s) * stride, k = records[o];
-        if (k < capacity) writeRecordIndex(records, o, k, i);
-        records[o] = k + 1;
-      }
-    }
-  });
+  const stride = layout.recordLayers * 4;
+  const records = new Uint32Array(layout.clusters * stride);
+  const { lists } = referenceCull(g, lights);
   let overflowed = 0;
-  for (let c = 0; c < g.clusterCount; c++) if (records[c * stride] > capacity) overflowed++;
-  return { records, rows, overflowed };
+  lists.forEach((list, c) => {
+    const o = c * stride;
+    records[o] = list.length;
+    for (let k = 0; k < Math.min(capacity, list.length); k++) writeRecordIndex(records, o, k, list[k]);
+    if (list.length > capacity) overflowed++;
+  });
+  return { records, overflowed };
 }
 
 /**
@@ -56,7 +47,7 @@ export function cpuMasks(g, layout, lights, mask) {
     const b = lightBounds(g, l);
     if (!b.visible) return;
     const w = Math.floor(i / layout.bitsPerTexel), r = i - w * layout.bitsPerTexel, ch = Math.floor(r / mask.bits), bit = r - ch * mask.bits;
-    for (let s = b.s0; s <= b.s1; s++) set(slice, layout.sliceMask, layout.slices, 1, w, s, 0, ch, bit);
+    for (let f = b.f0; f <= b.f1; f++) set(slice, layout.sliceMask, layout.sliceBlock, 1, w, f, 0, ch, bit); // level 0
     for (let ty = b.ty0; ty <= b.ty1; ty++) for (let tx = b.tx0; tx <= b.tx1; tx++) {
       const t = tx + g.tilesX * ty;
       if (sphereMeetsCone(cones[t] || (cones[t] = tileCone(g, tx, ty)), l)) set(tile, layout.tileMask, layout.tilesX, layout.tilesY, w, tx, ty, ch, bit);
@@ -73,5 +64,5 @@ export function cpuMasks(g, layout, lights, mask) {
  */
 export function cpuLists(g, layout, lights, capacity, mask) {
   const made = cpuRecords(g, layout, lights, capacity);
-  return { ...made, masks: made.overflowed ? cpuMasks(g, layout, lights, mask) : null };
+  return { ...made, layers: convertRecords(layout, made.records, true), masks: made.overflowed ? cpuMasks(g, layout, lights, mask) : null };
 }

@@ -1,9 +1,9 @@
-// Debug readback of what the GPU built this frame: cluster records, light bounds, the depth
-// ranges of depth-aware culling. All asynchronous (GPU copy, fence, poll), never a stall.
+// Debug readback of what the GPU built this frame: cluster records, light bounds, the tiles of
+// depth-aware culling. All asynchronous (GPU copy, fence, poll), never a stall.
 
 import { StateError } from '../gl/errors.js';
 import { BOUNDS_FLOATS } from '../passes/layout.js';
-import { decodeBounds, decodeRecords, readBufferAsync, readTargetAsync } from '../passes/readback.js';
+import { decodeBounds, decodeRecords, decodeTiles, readBufferAsync, readRecordsAsync, readTargetAsync } from '../passes/readback.js';
 
 /**
  * @typedef {object} FrameState
@@ -12,6 +12,7 @@ import { decodeBounds, decodeRecords, readBufferAsync, readTargetAsync } from '.
  * @property {import('../passes/layout.js').Layout | null} layout
  * @property {number} capacity
  * @property {'gpu' | 'cpu'} culling
+ * @property {boolean} depthCulling
  * @property {number} frame
  * @property {number} lightCount
  * @property {Uint32Array | null} cpuRecordWords
@@ -30,23 +31,33 @@ export function debugReadback(gl, tracker, state, alive) {
     if (!s.grid || !s.layout) throw new StateError(`${what}: call update() first`);
     return /** @type {FrameState & {grid: import('./reference/grid.js').Grid, layout: import('../passes/layout.js').Layout}} */ (s);
   };
+  /** @param {FrameState & {layout: import('../passes/layout.js').Layout}} s */
+  const readTiles = async (s) => {
+    const fb = s.pipe.tilesFramebuffer;
+    if (!s.depthCulling || !fb) return null;
+    return decodeTiles(await readTargetAsync(gl, tracker, fb, s.layout.tilesX, s.layout.tilesY), s.layout.tiles);
+  };
   return {
     /**
-     * This frame's cluster records: counts, index lists (up to capacity) and statistics.
-     * @returns {Promise<ReturnType<typeof decodeRecords> & {grid: import('./reference/grid.js').Grid, frame: number, lightCount: number}>}
+     * This frame's cluster records: counts, index lists (up to capacity) and statistics, by
+     * cluster index (src/reference/grid.js), and with depth-aware culling what each tile serves.
+     * @returns {Promise<ReturnType<typeof decodeRecords> & {grid: import('./reference/grid.js').Grid, frame: number, lightCount: number,
+     *   tiles: import('./reference/grid.js').TileClusters[] | null}>}
      */
     async readClusters() {
       const s = current('readClusters');
-      const g = s.grid, layout = s.layout, bytes = g.clusterCount * layout.recordTexels * 16;
-      const words = s.cpuRecordWords ? s.cpuRecordWords.slice(0, bytes / 4)
-        : s.lightCount === 0 ? new Uint32Array(bytes / 4)
-          : await readBufferAsync(gl, tracker, /** @type {WebGLBuffer} */ (s.pipe.recordsBuffer), bytes);
-      return { ...decodeRecords(words, g.clusterCount, layout.recordTexels, s.capacity), grid: g, frame: s.frame, lightCount: s.lightCount };
+      const g = s.grid, layout = s.layout;
+      const tiles = s.culling === 'cpu' ? null : await readTiles(s);
+      const words = s.cpuRecordWords ? s.cpuRecordWords
+        : s.lightCount === 0 ? new Uint32Array(layout.clusters * layout.recordLayers * 4)
+          : await readRecordsAsync(gl, tracker, /** @type {WebGLTexture} */ (s.pipe.records), layout);
+      const used = tiles ? { tiles: layout.tiles, n: (/** @type {number} */ t) => tiles[t].n } : undefined;
+      return { ...decodeRecords(words, layout.clusters, layout.recordLayers, s.capacity, used), grid: g, frame: s.frame, lightCount: s.lightCount, tiles };
     },
 
     /**
      * This frame's light bounds: per light the view-space bounding sphere (radius with the GPU
-     * margins), tile rectangle and slice range, or visible=false.
+     * margins), tile rectangle and fine-slice range, or visible=false.
      * @returns {Promise<{visible: boolean, sphere: number[], rect: number[], slices: number[]}[]>}
      */
     async readBounds() {
@@ -57,17 +68,14 @@ export function debugReadback(gl, tracker, state, alive) {
     },
 
     /**
-     * Depth-aware culling: per tile (nearest, farthest, pixels with geometry, pixels without)
-     * and the slicing the GPU chose ({sliceNear, sliceScale, far}).
-     * @returns {Promise<{tiles: Float32Array, slicing: {sliceNear: number, sliceScale: number, far: number}}>}
+     * Depth-aware culling: what each tile's lists serve this frame ({lo, hi, s0, s1, m, n} per
+     * tile, index tx + tilesX * ty; src/reference/grid.js tileClusters).
+     * @returns {Promise<{tiles: import('./reference/grid.js').TileClusters[]}>}
      */
     async readDepthBounds() {
       const s = current('readDepthBounds');
-      const fbs = s.pipe.depthFramebuffers;
-      if (!fbs[0]) throw new StateError('readDepthBounds: create with depthCulling "behind" or "range"');
-      const tiles = new Float32Array((await readTargetAsync(gl, tracker, fbs[0], s.layout.tilesX, s.layout.tilesY)).buffer);
-      const sl = new Float32Array((await readTargetAsync(gl, tracker, /** @type {WebGLFramebuffer} */ (fbs[1]), 1, 1)).buffer);
-      return { tiles, slicing: { sliceNear: sl[0], sliceScale: sl[1], far: sl[3] } };
+      if (!s.depthCulling) throw new StateError('readDepthBounds: create with depthCulling "behind" or "range"');
+      return { tiles: /** @type {import('./reference/grid.js').TileClusters[]} */ (await readTiles(s)) };
     },
   };
 }

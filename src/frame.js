@@ -63,14 +63,14 @@ export function checkCamera(camera, depthCulling) {
 function fillUniforms(u, g, layout, view, count) {
   u.clGrid.set([g.tilesX, g.tilesY, g.slices, g.tileSize]);
   u.clScreen.set([g.width, g.height, g.near, g.far]);
-  u.clSlicing.set([g.sliceNear, g.sliceScale, Math.log2(g.sliceNear), 0]);
+  u.clSlicing.set([g.sliceNear, g.sliceScale, Math.log2(g.sliceNear), g.far]);
   u.clProj.set([g.proj.p00, g.proj.p11, g.proj.p02, g.proj.p12]);
   u.clProjZ.set([g.proj.p22, g.proj.p23, 0, 0]);
   u.clView.set(view);
   const words = Math.ceil(count / layout.bitsPerTexel);
   u.clCounts.set([count, words, Math.ceil(words / 32), g.lodPixels]);
   u.clMaskLayout.set([layout.tileMask.perRow, layout.sliceMask.perRow, layout.tileOcc.perRow, layout.sliceOcc.perRow]);
-  u.clRecordLayout.set([layout.recordsPerRow, 0, 0, 0]);
+  u.clRecordLayout.set([layout.tilesPerRow, layout.tileColumns, 0, 0]);
 }
 
 /**

@@ -11,9 +11,8 @@ import { MAX_LIGHTS, maxCapacity } from '../passes/layout.js';
  * @property {number} [tileSize] tile edge in pixels, 1..4096 (default 32)
  * @property {number} [slices] depth slices, 1..1024 (default 24)
  * @property {number | null} [sliceNear] view depth where slice 0 ends; null: far/500 clamped to [near, 1000*near] (default null)
- * @property {number} [maxLightsPerCluster] record capacity, 1..(2*MAX_TRANSFORM_FEEDBACK_INTERLEAVED_COMPONENTS-2): 126 on
- *   every WebGL2 device (default 126).
- *   A cluster with more lights is still shaded with all of them (slower mask walk).
+ * @property {number} [maxLightsPerCluster] record capacity, 1..(8*MAX_ARRAY_TEXTURE_LAYERS-2): at least 2046 on every
+ *   WebGL2 device (default 126). A cluster with more lights is still shaded with all of them (slower mask walk).
  * @property {'auto' | 'rgba8' | 'float'} [maskFormat] 'auto' picks float if its self-test passes, else rgba8 (default 'auto')
  * @property {boolean} [occupancy] build per-word occupancy so loops skip empty mask words (default true)
  * @property {boolean} [checkErrors] debugging: call gl.getError() after every pass and throw naming the pass.
@@ -31,13 +30,15 @@ import { MAX_LIGHTS, maxCapacity } from '../passes/layout.js';
  *   viewport, texture unit and unpack flag it touches and leaves blendFunc ONE/ZERO, blendEquation FUNC_ADD, colorMask
  *   all true and UNPACK_ROW_LENGTH 0 (the GL defaults: reading them back is a synchronous round trip in Chromium);
  *   'all' reads and restores those too, at that cost (default 'bindings')
+ * @property {number} [memoryBudget] megabytes the module's GPU structures may take at one viewport size; resize() to a size
+ *   that needs more throws a RangeError saying what takes it (info.memory has the figures), 1..65536 (default 256)
  * @property {'gpu' | 'cpu'} [culling] 'gpu': the passes build the lists; 'cpu': the float64 reference culler
  *   builds them on the CPU and uploads them (the classic approach, for comparison; same shading) (default 'gpu')
  */
 
 /** @type {Required<ClusteredLightingOptions>} */
 export const DEFAULT_OPTIONS = Object.freeze({
-  maxLights: 1024, tileSize: 32, slices: 24, sliceNear: null, maxLightsPerCluster: 126, maskFormat: 'auto', occupancy: true, checkErrors: false, gpuTimers: false, depthCulling: 'off', lodPixels: 0, preserveState: 'bindings', culling: 'gpu',
+  maxLights: 1024, tileSize: 32, slices: 24, sliceNear: null, maxLightsPerCluster: 126, maskFormat: 'auto', occupancy: true, checkErrors: false, gpuTimers: false, depthCulling: 'off', lodPixels: 0, preserveState: 'bindings', culling: 'gpu', memoryBudget: 256,
 });
 
 /** @param {unknown} v @returns {boolean | 'finish'} */
@@ -47,10 +48,10 @@ function timersOption(v) {
 }
 
 /**
- * Check user options against DEFAULT_OPTIONS and the device's transform feedback limit.
- * @param {ClusteredLightingOptions | undefined} options @param {number} maxTf MAX_TRANSFORM_FEEDBACK_INTERLEAVED_COMPONENTS
+ * Check user options against DEFAULT_OPTIONS and the device's limit on record layers.
+ * @param {ClusteredLightingOptions | undefined} options @param {number} maxLayers MAX_ARRAY_TEXTURE_LAYERS
  */
-export function parseOptions(options, maxTf) {
+export function parseOptions(options, maxLayers) {
   const o = check.options('createClusteredLighting', options, DEFAULT_OPTIONS);
   if (o.sliceNear !== null) check.num('sliceNear', o.sliceNear, 0, Infinity, { minOpen: true });
   return {
@@ -58,7 +59,7 @@ export function parseOptions(options, maxTf) {
     tileSize: check.int('tileSize', o.tileSize, 1, 4096),
     slices: check.int('slices', o.slices, 1, 1024),
     sliceNear: o.sliceNear,
-    capacity: check.int('maxLightsPerCluster', o.maxLightsPerCluster, 1, maxCapacity(maxTf)),
+    capacity: check.int('maxLightsPerCluster', o.maxLightsPerCluster, 1, maxCapacity(maxLayers)),
     maskFormat: check.oneOf('maskFormat', o.maskFormat, /** @type {const} */ (['auto', 'rgba8', 'float'])),
     occupancy: check.bool('occupancy', o.occupancy),
     checkErrors: check.bool('checkErrors', o.checkErrors),
@@ -67,5 +68,6 @@ export function parseOptions(options, maxTf) {
     lodPixels: check.int('lodPixels', o.lodPixels, 0, 4096),
     preserveAll: check.oneOf('preserveState', o.preserveState, /** @type {const} */ (['bindings', 'all'])) === 'all',
     depthCulling: check.oneOf('depthCulling', o.depthCulling, /** @type {const} */ (['off', 'behind', 'range'])),
+    memoryBudget: check.num('memoryBudget', o.memoryBudget, 1, 65536) * 1048576,
   };
 }

@@ -72,15 +72,15 @@ describe('update()', () => {
       w.reset();
       cl.update(CAM2); // the camera moved: every pass runs, no light is uploaded
       counts[n] = w.total();
-      expect(w.calls.get('texSubImage2D') || 0).toBe(2); // the two GPU-side copies, no light upload
-      expect(w.calls.get('drawArrays')).toBe(6); // bounds, 2 rasters, 2 occupancy, compaction
+      expect(w.calls.get('texSubImage2D') || 0).toBe(1); // the GPU-side copy of the bounds, no light upload
+      expect(w.calls.get('drawArrays')).toBe(8); // bounds, 2 rasters, slice levels, 2 occupancy, 2 compaction passes
       // Changing 3 lights in one row uploads one span; in two rows, two.
       cl.setLight(5, { position: [1, 1, 1], range: 2 });
       cl.setLight(9, { position: [1, 1, 1], range: 2 });
       cl.setLight(LIGHTS_PER_ROW + 1, { position: [1, 1, 1], range: 2 });
       w.reset();
       cl.update(CAM2);
-      expect(w.calls.get('texSubImage2D')).toBe(2 + 2);
+      expect(w.calls.get('texSubImage2D')).toBe(1 + 2);
       expect(raw.getError()).toBe(raw.NO_ERROR);
       cl.dispose();
     }

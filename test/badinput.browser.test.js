@@ -38,7 +38,7 @@ const BAD = (cl, gl) => [
   ['unknown light key', () => cl.setLight(3, { position: P, range: 1, rnage: 2 }), TypeError, /light 3: unknown option "rnage", allowed: type, position, color/],
   ['unknown camera key', () => cl.update({ ...CAM, fov: 1 }), TypeError, /update camera: unknown option "fov", allowed: view, projection, near, far/],
   ['zero-size viewport', () => cl.resize(0, 10), RangeError, /width=0, must be an integer in 1\.\.\d+/],
-  ['grid over MAX_TEXTURE_SIZE', () => cl.resize(8192, 8192), RangeError, /cluster records: 4194304 clusters need 16384 rows, more than MAX_TEXTURE_SIZE=8192; use a larger tileSize/],
+  ['grid over the memory budget', () => cl.resize(8192, 8192), RangeError, /8192x8192 with 262144 tiles of 16 px, 16 slices and 126 lights per cluster needs [\d.]+ MB of GPU memory \(records [\d.]+ MB, .*\), more than memoryBudget=256.0 MB: use a larger tileSize/],
   ['GPU light buffer too small', () => cl.useGpuLights({ buffer: smallBuffer(gl), count: 10 }), RangeError, /useGpuLights count=10 needs a buffer of 480 bytes \(48 per light\), this one has 96 \(2 lights\)/],
   ['GPU lights: texture and buffer', () => cl.useGpuLights({ buffer: smallBuffer(gl), texture: gl.createTexture(), count: 1 }), TypeError, /pass exactly one of texture or buffer/],
   ['GPU lights: count above capacity', () => cl.useGpuLights({ buffer: smallBuffer(gl), count: 65 }), RangeError, /useGpuLights count=65, must be an integer in 0..64/],
@@ -85,7 +85,7 @@ test('bad construction: options, limits, contexts', () => {
   const cases = [
     [() => createClusteredLighting(gl, { tileSz: 3 }), TypeError, /createClusteredLighting: unknown option "tileSz", allowed: maxLights, tileSize/],
     [() => createClusteredLighting(gl, { maxLights: 70000 }), RangeError, /maxLights=70000, must be an integer in 1..65536/],
-    [() => createClusteredLighting(gl, { maxLightsPerCluster: 1000 }), RangeError, /maxLightsPerCluster=1000, must be an integer in 1..(126|254)/],
+    [() => createClusteredLighting(gl, { maxLightsPerCluster: 99999 }), RangeError, /maxLightsPerCluster=99999, must be an integer in 1..\d+/],
     [() => createClusteredLighting(gl, { slices: 0 }), RangeError, /slices=0/],
     [() => createClusteredLighting(gl, { maskFormat: 'r32f' }), RangeError, /maskFormat="r32f", must be one of "auto", "rgba8", "float"/],
     [() => createClusteredLighting(gl, { occupancy: 'yes' }), TypeError, /occupancy="yes", must be true or false/],

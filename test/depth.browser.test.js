@@ -1,7 +1,8 @@
-// Depth-aware culling: the scene's depth (a pre-pass run by the module) culls lights per tile,
-// skips clusters without geometry and adapts the slicing, on the GPU. The image stays equal to
-// brute force (opaque, and transparent surfaces in front in "behind" mode), the lists have no
-// false negative against the reference with the same depth rules, and they get shorter.
+// Depth-aware culling: the scene's depth (a pre-pass run by the module) gives every tile the
+// depths its lists serve, and its clusters refine the slices over them, on the GPU. The image
+// stays equal to brute force (opaque, and transparent surfaces in front, which the mask walk
+// shades), the lists have no false negative against the reference with the same tiles, and they
+// get shorter.
 import { describe, expect, test } from 'vitest';
 import { createClusteredLighting } from '../src/index.js';
 import { compareLists, makeGrid, referenceCull, viewLights } from '../src/reference/index.js';
@@ -51,20 +52,18 @@ describe.each(['behind', 'range'])('depthCulling "%s"', (mode) => {
     expect(compareImages(a, b).litFraction).toBeGreaterThan(0.2);
     // lists against the reference with the same depth rules, on the grid the GPU chose
     const got = await cl.readClusters(), db = await cl.readDepthBounds();
-    const base = got.grid;
-    const g = makeGrid({ width: W, height: H, tileSize: 16, slices: 16, near: base.near, far: db.slicing.far, sliceNear: db.slicing.sliceNear, projection: cam.projection });
+    const g = makeGrid({ width: W, height: H, tileSize: 16, slices: 16, near: got.grid.near, far: got.grid.far, projection: cam.projection });
+    expect(g).toEqual(got.grid);
     const vl = viewLights(cam.view, cl.packedLights, lights.length);
-    const ref = referenceCull(g, vl, { tiles: db.tiles, mode });
+    const ref = referenceCull(g, vl, db.tiles);
     const cmp = compareLists(ref, { ...got, capacity: cl.capacity });
     expect(cmp.examples).toEqual([]);
     expect(cmp.falseNegatives).toBe(0);
     const before = await evaluatedPerFragment(gl, plain, mesh, cam), after = await evaluatedPerFragment(gl, cl, mesh, cam);
     console.log(`depth ${mode}, ${_}: lights evaluated per fragment ${before.toFixed(2)} -> ${after.toFixed(2)} (${(after / before).toFixed(3)}x), ` +
-      `light-cluster pairs ${(await plain.readClusters()).stats.lightClusterPairs} -> ${got.stats.lightClusterPairs}, slicing ${db.slicing.sliceNear.toFixed(3)}..${db.slicing.far.toFixed(2)} ` +
-      `(was ${base.sliceNear.toFixed(3)}..${base.far.toFixed(1)}), false-positive ratio vs depth reference ${cmp.falsePositiveRatio.toFixed(4)}`);
+      `light-cluster pairs ${(await plain.readClusters()).stats.lightClusterPairs} -> ${got.stats.lightClusterPairs}, ` +
+      `false-positive ratio vs depth reference ${cmp.falsePositiveRatio.toFixed(4)}`);
     expect(after).toBeLessThan(before);
-    expect(db.slicing.sliceNear).toBeGreaterThanOrEqual(base.near);
-    expect(db.slicing.far).toBeLessThan(base.far);
     expect(gl.getError()).toBe(gl.NO_ERROR);
     r.dispose(); rp.dispose(); cl.dispose(); plain.dispose();
   });

@@ -66,11 +66,11 @@ describe('gpuTimers', () => {
     if (!hasExt) { expect(cl.gpuTimes).toBeNull(); return; }
     const t = cl.gpuTimes;
     expect(t).not.toBeNull();
-    for (const k of ['upload', 'lightBounds', 'lightRaster', 'occupancy', 'compact', 'total']) {
+    for (const k of ['upload', 'lightBounds', 'lightRaster', 'sliceLevels', 'occupancy', 'compact', 'total']) {
       expect(typeof t[k]).toBe('number');
       expect(t[k]).toBeGreaterThanOrEqual(0);
     }
-    expect(t.total).toBeCloseTo(t.upload + t.lightBounds + t.lightRaster + t.occupancy + t.compact, 6);
+    expect(t.total).toBeCloseTo(t.upload + t.lightBounds + t.lightRaster + t.sliceLevels + t.occupancy + t.compact, 6);
     expect(gl.getError()).toBe(gl.NO_ERROR);
     cl.dispose();
   });

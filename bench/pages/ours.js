@@ -22,7 +22,8 @@ import { cameraMatrices, sceneDef } from './scene.js';
  * @property {number} batch lights per draw in the measurement passes
  * @property {boolean} [checkBuckets] also count reaching lights by a loop over all lights and compare
  * @property {Record<string, any>} [options] library options that override the grid's (bench/profile.mjs experiments)
- * @property {boolean} [profile] time every pass and the forward draw with gl.finish() brackets (any browser; perturbing)
+ * @property {boolean | 'min'} [profile] time every pass and the forward draw between full syncs (any browser; perturbing);
+ *   'min': report each pass's fastest frame instead of the median
  */
 
 /** A context, the scene, and a clustered lighting configured by the case. @param {OursCase} cfg */
@@ -122,9 +123,11 @@ export async function createOurs(cfg) {
       await new Promise((r) => setTimeout(r, 50));
       afterFrame();
       /** @type {any} */ const res = { gpuMsByPass: null, gpuTimerSamples: forward.samples.length };
+      // The profiling mode may ask for the fastest frame: on a shared machine, the least disturbed.
+      const stat = cfg.profile === 'min' ? (/** @type {number[]} */ a) => (a.length ? Math.min(...a) : null) : median;
       if (forward.available) {
-        res.gpuMsByPass = { forward: median(forward.samples) };
-        if (!brute) for (const [k, v] of Object.entries(passes)) res.gpuMsByPass[k] = median(v);
+        res.gpuMsByPass = { forward: stat(forward.samples) };
+        if (!brute) for (const [k, v] of Object.entries(passes)) res.gpuMsByPass[k] = stat(v);
       }
       update(camera, cam.viewProj); // the measurements are of the unmoved camera, as the reference is
       res.clusterStats = brute ? null : (await cl.readClusters()).stats;

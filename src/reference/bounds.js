@@ -1,17 +1,18 @@
 // Light-vs-grid geometry in float64: the reference that glsl/bounds.glsl and glsl/tests.glsl
 // follow line by line (the GPU adds small conservative margins, see there).
 //
-// A light L belongs to cluster C = (tx, ty, s) iff all four hold:
-//   1. rect:   tile (tx, ty) lies in L's projected-sphere tile rectangle (exact bounds,
+// A light belongs to cluster C = (tx, ty, j) iff all four hold:
+//   1. rect:   tile (tx, ty) lies in the light's projected-sphere tile rectangle (exact bounds,
 //              Mara & McGuire 2013, clipped at the near plane);
-//   2. cone:   L's bounding sphere meets the bounding cone of tile (tx, ty)'s pyramid;
-//   3. slice:  s lies in L's slice range (sphere depth range clipped at near);
-//   4. box:    L's bounding sphere meets the view-space box of C, clipped to the sphere's
-//              depth range; for spots also the cone meets the sphere around that box
-//              (Wronski 2016). Each test is conservative, so no light that reaches a point of
-//              C is ever left out.
+//   2. cone:   its bounding sphere meets the bounding cone of tile (tx, ty)'s pyramid;
+//   3. slice:  C's fine slices (grid.js clusterSlices) meet its fine-slice range (the sphere's
+//              depth range clipped at near);
+//   4. box:    its bounding sphere meets the view-space box of C (the tile's pyramid between
+//              C's depths), clipped to the sphere's depth range; for spots also the cone meets
+//              the sphere around that box (Wronski 2016). Each test is conservative, so no
+//              light that reaches a point of C is ever left out.
 
-import { pixelOfSlopeX, pixelOfSlopeY, sliceDepthRange, sliceOfDepth, tileSlopes } from './grid.js';
+import { REFINE, fineSliceOfDepth, pixelOfSlopeX, pixelOfSlopeY, tileSlopes } from './grid.js';
 
 /**
  * A light in view space, as the culling sees it.
@@ -71,9 +72,10 @@ export function axisSlopeBounds(u, d, r, n) {
 }
 
 /**
- * Tile rectangle and slice range of a light: tests 1 and 3.
+ * Tile rectangle and fine-slice range [f0, f1] of a light (tests 1 and 3), and the slices
+ * [s0, s1] around them.
  * @param {import('./grid.js').Grid} g @param {ViewLight} l
- * @returns {{visible: false} | {visible: true, tx0: number, tx1: number, ty0: number, ty1: number, s0: number, s1: number}}
+ * @returns {{visible: false} | {visible: true, tx0: number, tx1: number, ty0: number, ty1: number, f0: number, f1: number, s0: number, s1: number}}
  */
 export function lightBounds(g, l) {
   const d = -l.cz;
@@ -87,11 +89,12 @@ export function lightBounds(g, l) {
   const T = g.tileSize;
   /** @param {number} v @param {number} n */
   const clampT = (v, n) => Math.min(n - 1, Math.max(0, Math.floor(v / T)));
+  const f0 = fineSliceOfDepth(g, Math.max(d - l.r, g.near)), f1 = fineSliceOfDepth(g, d + l.r);
   return {
     visible: true,
     tx0: clampT(x0, g.tilesX), tx1: clampT(x1, g.tilesX),
     ty0: clampT(y0, g.tilesY), ty1: clampT(y1, g.tilesY),
-    s0: sliceOfDepth(g, Math.max(d - l.r, g.near)), s1: sliceOfDepth(g, d + l.r),
+    f0, f1, s0: Math.floor(f0 / REFINE), s1: Math.floor(f1 / REFINE),
   };
 }
 
@@ -127,13 +130,13 @@ export function sphereMeetsCone(k, l) {
 }
 
 /**
- * Test 4: the light against the box of cluster (tx, ty, s), clipped to the sphere's depths.
- * @param {import('./grid.js').Grid} g @param {number} tx @param {number} ty @param {number} s
+ * Test 4: the light against the box of a cluster of tile (tx, ty) between view depths d0 and d1
+ * (grid.js clusterSlices), clipped to the sphere's depths.
+ * @param {import('./grid.js').Grid} g @param {number} tx @param {number} ty @param {number} d0 @param {number} d1
  * @param {ViewLight} l
  */
-export function lightMeetsCluster(g, tx, ty, s, l) {
+export function lightMeetsCluster(g, tx, ty, d0, d1, l) {
   const dc = -l.cz;
-  const [d0, d1] = sliceDepthRange(g, s);
   const a = Math.max(d0, dc - l.r), b = Math.min(d1, dc + l.r);
   if (a > b) return false;
   const [sx0, sx1, sy0, sy1] = tileSlopes(g, tx, ty);

@@ -4,7 +4,7 @@
 
 import { LIGHT_FIELD as F, LIGHT_FLOATS, SPOT_TEST } from '../../passes/layout.js';
 import { lightBounds, lightMeetsCluster, sphereMeetsCone, spotSphere, tileCone } from './bounds.js';
-import { clusterIndex, sliceDepthRange } from './grid.js';
+import { clusterIndex, clusterSlices, plainTile } from './grid.js';
 
 /**
  * Lights of the packed store format (glsl/lights.glsl) in view space.
@@ -41,30 +41,19 @@ export function viewLights(view, packed, count) {
 }
 
 /**
- * The view-depth interval tile t's lists must serve under depth-aware culling (glsl/depth.glsl):
- * 'behind' keeps [0, farthest] (everything if a pixel shows no geometry), 'range' keeps
- * [nearest, farthest] and nothing without geometry.
- * @param {{tiles: ArrayLike<number>, mode: 'behind' | 'range'}} depth readDepthBounds() tiles @param {number} t
- * @returns {[number, number]}
- */
-export function tileDepthRange(depth, t) {
-  const [lo, hi, geometry, empty] = [0, 1, 2, 3].map((k) => depth.tiles[4 * t + k]);
-  if (depth.mode === 'behind') return [0, empty > 0 ? Infinity : hi];
-  return geometry > 0 ? [lo, hi] : [1, 0];
-}
-
-/**
- * Exact per-cluster light lists (ascending indices). With `depth`, the rules of depth-aware
- * culling apply on top: a light whose depths miss a tile's range sets no bit there, and a
- * cluster whose slice misses it gets no list.
+ * Exact per-cluster light lists (ascending indices). `tiles` gives each tile's clusters
+ * (grid.js tileClusters; depth-aware culling reads them back from the GPU with
+ * readDepthBounds()); without it every tile has the plain clusters, one per slice.
  * @param {import('./grid.js').Grid} g @param {import('./bounds.js').ViewLight[]} lights
- * @param {{tiles: ArrayLike<number>, mode: 'behind' | 'range'}} [depth]
+ * @param {import('./grid.js').TileClusters[]} [tiles] one per tile, index tx + tilesX * ty
  * @returns {{counts: Uint32Array, lists: number[][]}}
  */
-export function referenceCull(g, lights, depth) {
+export function referenceCull(g, lights, tiles) {
   const lists = Array.from({ length: g.clusterCount }, () => /** @type {number[]} */ ([]));
   /** @type {(ReturnType<typeof tileCone> | undefined)[]} */
   const cones = new Array(g.tilesX * g.tilesY);
+  const plain = plainTile(g);
+  /** @type {ReturnType<typeof clusterSlices>[][]} */ const slicesOf = [];
   lights.forEach((l, i) => {
     const b = lightBounds(g, l);
     if (!b.visible) return;
@@ -73,12 +62,12 @@ export function referenceCull(g, lights, depth) {
         const t = tx + g.tilesX * ty;
         const cone = cones[t] || (cones[t] = tileCone(g, tx, ty));
         if (!sphereMeetsCone(cone, l)) continue;
-        const tr = depth ? tileDepthRange(depth, t) : null;
-        if (tr && (-l.cz + l.r < tr[0] || -l.cz - l.r > tr[1])) continue;
-        for (let s = b.s0; s <= b.s1; s++) {
-          if (tr) { const [d0, d1] = sliceDepthRange(g, s); if (d0 > tr[1] || d1 < tr[0]) continue; }
-          if (lightMeetsCluster(g, tx, ty, s, l)) lists[clusterIndex(g, tx, ty, s)].push(i);
-        }
+        const tile = tiles ? tiles[t] : plain;
+        const cs = slicesOf[t] || (slicesOf[t] = Array.from({ length: tile.n }, (_, j) => clusterSlices(g, tile, j)));
+        cs.forEach((c, j) => {
+          if (c.f1 < b.f0 || c.f0 > b.f1) return;
+          if (lightMeetsCluster(g, tx, ty, c.d0, c.d1, l)) lists[clusterIndex(g, tx, ty, j)].push(i);
+        });
       }
     }
   });

@@ -1,18 +1,32 @@
 // The cluster grid: the ONE definition of tiles, slices and cluster volumes.
 // glsl/grid.glsl implements the same formulas in float32; the CPU reference culler
-// (src/reference/culler.js) uses these in float64. Keep the two in step (test/grid.test.js and the GPU-vs-reference tests watch it).
+// (src/reference/culler.js) uses these in float64. Keep the two in step (test/grid.test.js and
+// the GPU-vs-reference tests watch it).
 //
 //   tiles   tilesX = ceil(width / tileSize), tilesY = ceil(height / tileSize); tile (tx, ty)
 //           holds the pixels x in [tx*T, (tx+1)*T), y in [ty*T, (ty+1)*T), y counted from the
 //           bottom like gl_FragCoord.
-//   slices  view depth d = -z_view. Slice 0 is [near, sliceNear); slices 1..S-1 split
-//           [sliceNear, far) exponentially (Olsson et al. 2012):
-//             slice(d) = 0                                                  if d < sliceNear
-//                      = min(S-1, 1 + floor(log2(d / sliceNear) * (S-1) / log2(far / sliceNear)))
-//           The last slice also holds everything beyond far (infinite far planes, far geometry).
-//   cluster index = tx + tilesX * (ty + tilesY * slice)
+//   fine slices  F = REFINE * slices of view depth d = -z_view. Fine slice 0 is [near, sliceNear);
+//           fine slices 1..F-1 split [sliceNear, far) exponentially (Olsson et al. 2012):
+//             fine(d) = 0                                                  if d < sliceNear
+//                     = min(F-1, 1 + floor(log2(d / sliceNear) * (F-1) / log2(far / sliceNear)))
+//           The last one also holds everything beyond far (infinite far planes, far geometry).
+//           A slice is REFINE consecutive fine slices: slice(d) = fine(d) / REFINE.
+//   clusters  every tile has up to `slices` clusters. A tile covers the fine slices [s0, s1]
+//           of its depth range [lo, hi] (depth-aware culling: the depths of the tile's geometry;
+//           without it the whole range, [near, far+]) and groups them by a level m in 0..2 into
+//           aligned runs of 2^m fine slices, the smallest m that gives at most `slices` runs.
+//           Cluster j of the tile is run (s0 >> m) + j, its depths clipped to [lo, hi]. Without
+//           depth every tile has m = 2: cluster j is slice j, the plain grid. A run of 2^m aligned
+//           fine slices lies inside one slice, so a depth-aware cluster never holds more volume
+//           (or lights) than the plain cluster around it.
+//   cluster index = tx + tilesX * (ty + tilesY * j)
 
+import { REFINE, REFINE_BITS } from '../../passes/layout.js';
 import * as check from '../check.js';
+
+/** Fine slices per slice (passes/layout.js): depth-aware clusters refine a slice down to one fine slice. */
+export { REFINE };
 
 /**
  * Projection parameters the culling needs. Only perspective projections whose clip w is -z
@@ -34,11 +48,12 @@ import * as check from '../check.js';
  * @property {number} tileSize tile edge in pixels
  * @property {number} tilesX
  * @property {number} tilesY
- * @property {number} slices
+ * @property {number} slices clusters per tile (the plain grid's slices)
+ * @property {number} fineSlices REFINE * slices
  * @property {number} near view depth of the near plane (> 0)
  * @property {number} far slicing far distance (> sliceNear; may be below the projection's far)
- * @property {number} sliceNear end of slice 0
- * @property {number} sliceScale (S-1) / log2(far / sliceNear)
+ * @property {number} sliceNear end of fine slice 0
+ * @property {number} sliceScale (F-1) / log2(far / sliceNear), F = fineSlices
  * @property {number} clusterCount tilesX * tilesY * slices
  * @property {ProjectionParams} proj
  * @property {number} lodPixels light level of detail: lights narrower than this many pixels are skipped (0: off)
@@ -108,39 +123,96 @@ export function makeGrid(p) {
     : check.num('sliceNear', p.sliceNear, near, far, { maxOpen: true });
   const proj = projectionParams(p.projection);
   const tilesX = Math.ceil(width / tileSize), tilesY = Math.ceil(height / tileSize);
-  const ratio = Math.log2(far / sliceNear);
+  const ratio = Math.log2(far / sliceNear), fineSlices = REFINE * slices;
   return {
-    width, height, tileSize, tilesX, tilesY, slices, near, far, sliceNear,
-    sliceScale: slices > 1 && ratio > 0 ? (slices - 1) / ratio : 0,
+    width, height, tileSize, tilesX, tilesY, slices, fineSlices, near, far, sliceNear,
+    sliceScale: ratio > 0 ? (fineSlices - 1) / ratio : 0,
     clusterCount: tilesX * tilesY * slices, proj,
     lodPixels: check.int('lodPixels', p.lodPixels ?? 0, 0, 4096),
   };
 }
 
 /**
- * Slice of a view depth d (= -z_view). NaN and depths before sliceNear give 0.
+ * Fine slice of a view depth d (= -z_view). NaN and depths before sliceNear give 0.
+ * @param {Grid} g @param {number} d
+ * @returns {number}
+ */
+export function fineSliceOfDepth(g, d) {
+  if (!(d >= g.sliceNear) || g.sliceScale === 0) return 0;
+  const t = Math.floor(Math.log2(d / g.sliceNear) * g.sliceScale);
+  return Math.min(g.fineSlices - 1, 1 + Math.max(0, t));
+}
+
+/**
+ * Slice (REFINE fine slices) of a view depth d.
  * @param {Grid} g @param {number} d
  * @returns {number}
  */
 export function sliceOfDepth(g, d) {
-  if (g.slices === 1 || !(d >= g.sliceNear)) return 0;
-  const t = Math.floor(Math.log2(d / g.sliceNear) * g.sliceScale);
-  return Math.min(g.slices - 1, 1 + Math.max(0, t));
+  return fineSliceOfDepth(g, d) >> REFINE_BITS;
 }
 
 /**
- * View-depth interval [d0, d1) of slice s: slice 0 starts at near, the last slice ends at +Infinity.
+ * View-depth interval [d0, d1) of fine slice f: fine slice 0 starts at near, the last ends at +Infinity.
+ * @param {Grid} g @param {number} f
+ * @returns {[number, number]}
+ */
+export function fineSliceDepthRange(g, f) {
+  const F = g.fineSlices;
+  /** @param {number} k */
+  const at = (k) => g.sliceNear * Math.pow(g.far / g.sliceNear, (k - 1) / (F - 1));
+  const d0 = f === 0 ? g.near : at(f);
+  const d1 = f >= F - 1 ? Infinity : at(f + 1);
+  return [d0, d1];
+}
+
+/**
+ * View-depth interval [d0, d1) of slice s (fine slices REFINE*s .. REFINE*s + REFINE-1).
  * @param {Grid} g @param {number} s
  * @returns {[number, number]}
  */
 export function sliceDepthRange(g, s) {
-  const S = g.slices;
-  if (S === 1) return [g.near, Infinity];
-  /** @param {number} k */
-  const at = (k) => g.sliceNear * Math.pow(g.far / g.sliceNear, (k - 1) / (S - 1));
-  const d0 = s === 0 ? g.near : at(s);
-  const d1 = s === S - 1 ? Infinity : at(s + 1);
-  return [d0, d1];
+  return [fineSliceDepthRange(g, s * REFINE)[0], fineSliceDepthRange(g, Math.min(g.fineSlices - 1, s * REFINE + REFINE - 1))[1]];
+}
+
+/**
+ * The clusters of one tile (see the top of this file).
+ * @typedef {object} TileClusters
+ * @property {number} lo nearest view depth the tile's lists serve
+ * @property {number} hi farthest (Infinity: unbounded)
+ * @property {number} s0 fine slice of lo
+ * @property {number} s1 fine slice of hi
+ * @property {number} m level: clusters are aligned runs of 2^m fine slices
+ * @property {number} n clusters of the tile (0: none, lo > hi)
+ */
+
+/**
+ * The clusters of a tile whose lists serve the view depths [lo, hi] (lo > hi: none).
+ * @param {Grid} g @param {number} lo @param {number} hi
+ * @returns {TileClusters}
+ */
+export function tileClusters(g, lo, hi) {
+  if (!(lo <= hi)) return { lo, hi, s0: 0, s1: -1, m: 0, n: 0 };
+  const s0 = fineSliceOfDepth(g, lo), s1 = hi === Infinity ? g.fineSlices - 1 : fineSliceOfDepth(g, hi);
+  let m = 0;
+  while ((s1 >> m) - (s0 >> m) + 1 > g.slices) m++;
+  return { lo, hi, s0, s1, m, n: (s1 >> m) - (s0 >> m) + 1 };
+}
+
+/** The clusters of a tile without depth-aware culling: every depth, cluster j = slice j. @param {Grid} g */
+export function plainTile(g) {
+  return tileClusters(g, g.near, Infinity);
+}
+
+/**
+ * Fine slices [f0, f1] and view depths [d0, d1] (d1 = Infinity: open) of cluster j of a tile.
+ * @param {Grid} g @param {TileClusters} t @param {number} j 0 <= j < t.n
+ * @returns {{f0: number, f1: number, d0: number, d1: number}}
+ */
+export function clusterSlices(g, t, j) {
+  const c = (t.s0 >> t.m) + j;
+  const f0 = Math.max(t.s0, c << t.m), f1 = Math.min(t.s1, ((c + 1) << t.m) - 1);
+  return { f0, f1, d0: Math.max(t.lo, fineSliceDepthRange(g, f0)[0]), d1: Math.min(t.hi, fineSliceDepthRange(g, f1)[1]) };
 }
 
 /**

@@ -3,10 +3,11 @@
 // list comparison, and the shading in float64. Re-exports only.
 
 export {
-  makeGrid, projectionParams, nearFarFromProjection, defaultSliceNear, sliceOfDepth, sliceDepthRange,
-  tileOfPixel, clusterIndex, clusterCoords, tileSlopes, slopeOfPixelX, slopeOfPixelY, pixelOfSlopeX, pixelOfSlopeY,
+  makeGrid, projectionParams, nearFarFromProjection, defaultSliceNear, sliceOfDepth, sliceDepthRange, fineSliceOfDepth,
+  fineSliceDepthRange, tileClusters, plainTile, clusterSlices, REFINE, tileOfPixel, clusterIndex, clusterCoords, tileSlopes,
+  slopeOfPixelX, slopeOfPixelY, pixelOfSlopeX, pixelOfSlopeY,
 } from './grid.js';
 export { axisSlopeBounds, lightBounds, spotSphere, tileCone, sphereMeetsCone, lightMeetsCluster } from './bounds.js';
-export { viewLights, referenceCull, compareLists, tileDepthRange } from './culler.js';
+export { viewLights, referenceCull, compareLists } from './culler.js';
 export { shadeLight64, shadeAll64 } from './shading.js';
 export { checkLight } from '../lights.js';

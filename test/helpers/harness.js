@@ -23,7 +23,8 @@ out uvec4 outIds;
 void main() {
   ClCursor c = clBegin(gl_FragCoord.xy, vPos);
   int cl = c.tile.x + clGrid.x * (c.tile.y + clGrid.y * c.slice);
-  outIds = uvec4(uint(c.tile.x), uint(c.tile.y), uint(c.slice), uint(cl) + 1u); // 0 = no fragment
+  // 0 = no fragment; a fragment without a list (mask walk) reads as cluster 0xFFFFFFFE
+  outIds = uvec4(uint(c.tile.x), uint(c.tile.y), uint(c.slice), c.slice < 0 ? 0xFFFFFFFFu : uint(cl) + 1u);
 }
 `;
 

@@ -1,0 +1,44 @@
+// What each tile's lists serve (src/reference/grid.js tileClusters): the view depths [lo, hi],
+// their fine slices [s0, s1], the level m (clusters are aligned runs of 2^m fine slices) and the
+// number of clusters n. Without depth-aware culling every tile is the plain tile: all depths,
+// cluster j = slice j. With it the depthBounds pass writes one RGBA32UI texel per tile:
+//   x, y: float bits of lo and hi (hi = 3e38: unbounded), z: s0 | s1 << 12 | m << 24, w: n.
+struct ClTile { float lo; float hi; int s0; int s1; int m; int n; };
+
+#if CL_DEPTH_CULLING
+uniform highp usampler2D clTiles;
+#endif
+
+// lo = 0: every fragment in front of the far plane finds its cluster (near-plane rounding included).
+ClTile clPlainTile() { return ClTile(0.0, 3.0e38, 0, clFineSlices() - 1, CL_REFINE_BITS, clGrid.z); }
+
+ClTile clDecodeTile(uvec4 v) {
+  return ClTile(uintBitsToFloat(v.x), uintBitsToFloat(v.y), int(v.z & 0xFFFu), int((v.z >> 12) & 0xFFFu), int(v.z >> 24), int(v.w));
+}
+
+ClTile clTileOf(ivec2 t) {
+#if CL_DEPTH_CULLING
+  return clDecodeTile(texelFetch(clTiles, t, 0));
+#else
+  return clPlainTile();
+#endif
+}
+
+// Cluster j of a tile: its fine slices (x, y) and view depths (z, w; w < 0: open), clipped to
+// the depths the tile's lists serve.
+vec4 clClusterSlices(ClTile ti, int j) {
+  int c = (ti.s0 >> ti.m) + j;
+  int f0 = max(ti.s0, c << ti.m), f1 = min(ti.s1, ((c + 1) << ti.m) - 1);
+  float d0 = max(ti.lo, clFineDepthRange(f0).x);
+  float e = clFineDepthRange(f1).y;
+  float d1 = ti.hi < 3.0e38 ? (e < 0.0 ? ti.hi : min(ti.hi, e)) : e;
+  return vec4(float(f0), float(f1), d0, d1);
+}
+
+// The cluster of a tile that serves view depth d in fine slice f, or -1: d lies outside the
+// tile's lists (a surface the depth did not see, e.g. in front of the opaque one), which the
+// forward shader then shades by walking the masks instead.
+int clClusterSlot(ClTile ti, float d, int f) {
+  if (ti.n == 0 || !(d >= ti.lo && d <= ti.hi)) return -1;
+  return (f >> ti.m) - (ti.s0 >> ti.m);
+}
