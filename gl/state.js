@@ -28,7 +28,7 @@ export const UNITS = 8;
  * @typedef {object} Snapshot
  * @property {Record<string, boolean>} caps
  * @property {Record<string, any>} p
- * @property {{tex: WebGLTexture | null, sampler: WebGLSampler | null}[]} units
+ * @property {{tex: WebGLTexture | null, array: WebGLTexture | null, sampler: WebGLSampler | null}[]} units
  * @property {boolean} full
  */
 
@@ -43,7 +43,7 @@ export function saveState(gl, full = false) {
   if (s.p.CURRENT_PROGRAM && gl.getProgramParameter(s.p.CURRENT_PROGRAM, gl.DELETE_STATUS)) s.p.CURRENT_PROGRAM = null;
   for (let u = 0; u < UNITS; u++) {
     gl.activeTexture(gl.TEXTURE0 + u);
-    s.units.push({ tex: gl.getParameter(gl.TEXTURE_BINDING_2D), sampler: gl.getParameter(gl.SAMPLER_BINDING) });
+    s.units.push({ tex: gl.getParameter(gl.TEXTURE_BINDING_2D), array: gl.getParameter(gl.TEXTURE_BINDING_2D_ARRAY), sampler: gl.getParameter(gl.SAMPLER_BINDING) });
   }
   gl.activeTexture(s.p.ACTIVE_TEXTURE);
   return s;
@@ -64,6 +64,7 @@ export function restoreState(gl, s, released = () => false) {
   for (let u = 0; u < UNITS; u++) {
     gl.activeTexture(gl.TEXTURE0 + u);
     gl.bindTexture(gl.TEXTURE_2D, live(s.units[u].tex));
+    gl.bindTexture(gl.TEXTURE_2D_ARRAY, live(s.units[u].array));
     gl.bindSampler(u, s.units[u].sampler);
   }
   gl.activeTexture(p.ACTIVE_TEXTURE);

@@ -27,7 +27,7 @@ uniform highp usampler2DArray clRecords;
 
 struct ClCursor {
   int light;      // current light index (valid after clNext returned true)
-  int count;      // lights in the cluster (may exceed CL_CAPACITY)
+  int count;      // lights in the cluster (may exceed the capacity, clCapacity())
   bool overflow;  // walking the masks instead of the record (overflow, or no list for this depth)
   ivec2 record;   // the record's texel
   int k;          // next record slot
@@ -64,7 +64,7 @@ ClCursor clBegin(vec2 fragCoord, vec3 position) {
   c.slice = cell.w;
   c.record = clRecordTexel(c.tile.x + clGrid.x * c.tile.y, max(c.slice, 0));
   c.count = clCounts.x == 0 || c.slice < 0 ? 0 : int(clRecordWord(c.record, 0));
-  c.overflow = clCounts.x > 0 && (c.slice < 0 || c.count > CL_CAPACITY);
+  c.overflow = clCounts.x > 0 && (c.slice < 0 || c.count > clCapacity());
   c.k = 0;
   c.light = -1;
   c.group = -1;
@@ -143,10 +143,10 @@ vec3 clShade(ClSurface s) {
   ivec4 cell = clCellOf(gl_FragCoord.xy, s.position);
   ivec2 rec = clRecordTexel(cell.x + clGrid.x * cell.y, max(cell.w, 0));
   uvec4 t = texelFetch(clRecords, ivec3(rec, 0), 0);
-  int count = cell.w < 0 ? CL_CAPACITY + 1 : int(t.x);
+  int count = cell.w < 0 ? clCapacity() + 1 : int(t.x);
   ClShading p = clPrepare(s);
   vec3 sum = vec3(0.0);
-  if (count > CL_CAPACITY) {
+  if (count > clCapacity()) {
 #if CL_OVERFLOW
     // No record for this fragment: walk the tile AND fine-slice masks (a superset, ascending);
     // never drops a light. The third deliberate copy of the mask walk (see compact.frag).

@@ -35,7 +35,7 @@ void main() {
   int j = 2 * at.x + at.y;
   // This pass holds indices [kLo, kHi) (uint u = CL_RECORD_HEADER_UINTS + k / 2, 4 uints a layer).
   int uLo = 4 * CL_PASS_LAYERS * clPass;
-  int kLo = max(0, 2 * (uLo - CL_RECORD_HEADER_UINTS)), kHi = min(CL_CAPACITY, 2 * (uLo + 4 * CL_PASS_LAYERS - CL_RECORD_HEADER_UINTS));
+  int kLo = max(0, 2 * (uLo - CL_RECORD_HEADER_UINTS)), kHi = min(clCapacity(), 2 * (uLo + 4 * CL_PASS_LAYERS - CL_RECORD_HEADER_UINTS));
   // A later pass has nothing to do where the count does not reach its part. (Not a discard: a
   // discarded lane still runs the loops below in SwiftShader; a loop bound of 0 does not.)
   bool todo = clPass == 0 || int(texelFetch(clCounts0, ivec2(gl_FragCoord.xy), 0).x) > kLo;

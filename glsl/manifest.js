@@ -21,6 +21,7 @@ import records from './records.glsl?raw';
 import selfTestVert from './selfTest.vert?raw';
 import sliceLevelsFrag from './sliceLevels.frag?raw';
 import sliceMaskFrag from './sliceMask.frag?raw';
+import statsFrag from './stats.frag?raw';
 import tests from './tests.glsl?raw';
 import tiles from './tiles.glsl?raw';
 import tileMaskFrag from './tileMask.frag?raw';
@@ -31,6 +32,6 @@ export const sources = Object.freeze({
   'depthTiles.frag': depthTilesFrag,
   'compact.vert': compactVert, 'compact.frag': compactFrag, 'discard.frag': discardFrag, 'fullscreen.vert': fullscreenVert,
   'lightBounds.vert': lightBoundsVert, 'lightRaster.vert': lightRasterVert, 'occupancy.frag': occupancyFrag,
-  'selfTest.vert': selfTestVert, 'sliceLevels.frag': sliceLevelsFrag, 'sliceMask.frag': sliceMaskFrag,
+  'selfTest.vert': selfTestVert, 'sliceLevels.frag': sliceLevelsFrag, 'stats.frag': statsFrag, 'sliceMask.frag': sliceMaskFrag,
   'tileMask.frag': tileMaskFrag,
 });

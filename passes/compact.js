@@ -10,6 +10,7 @@ import { buildProgram } from '../gl/program.js';
 import { storageTexture } from '../gl/textures.js';
 import { bindTextures } from '../gl/textures.js';
 import { applyFrame, frameLocations } from './frame.js';
+import { MAX_PASS_LAYERS } from './layout.js';
 
 const TEXTURES = ['clTileMask', 'clSliceMask', 'clSliceLevels', 'clTileOcc', 'clSliceOcc', 'clBounds', 'clTiles', 'clCounts0'];
 
@@ -19,7 +20,7 @@ const TEXTURES = ['clTileMask', 'clSliceMask', 'clSliceLevels', 'clTileOcc', 'cl
 export function createCompactPass(gl, ctx) {
   const { tracker } = ctx;
   /** @type {Map<number, {program: WebGLProgram, locs: Record<string, WebGLUniformLocation | null>}>} */ const programs = new Map();
-  /** The program of a pass writing `n` layers (one per render target). @param {number} n */
+  /** The program of a pass writing `n` layers (one per render target); n is the device's, so one is built. @param {number} n */
   function programFor(n) {
     let p = programs.get(n);
     if (!p) {
@@ -38,6 +39,9 @@ export function createCompactPass(gl, ctx) {
     }
     return p;
   }
+  // Render targets a pass writes: the device's, so that one program is built, here, for every capacity.
+  const passLayers = Math.max(1, Math.min(MAX_PASS_LAYERS, gl.getParameter(gl.MAX_DRAW_BUFFERS), gl.getParameter(gl.MAX_COLOR_ATTACHMENTS)));
+  programFor(passLayers);
   const vao = tracker.vertexArray();
   /** @type {WebGLTexture | null} */ let records = null;
   /** @type {{fb: WebGLFramebuffer, layers: number}[]} */ let passes = [];
@@ -51,12 +55,16 @@ export function createCompactPass(gl, ctx) {
     passes = []; counts = null; records = null;
   }
 
-  /** A framebuffer with layers first..first+n-1 of the records as its render targets. @param {number} first @param {number} n */
-  function layersTarget(first, n) {
+  /**
+   * A framebuffer with layers first..first+n-1 of the records as its render targets, of `outputs`
+   * draw buffers (the program's): the ones past the record's last layer are NONE, their writes dropped.
+   * @param {number} first @param {number} n @param {number} outputs
+   */
+  function layersTarget(first, n, outputs) {
     const fb = tracker.framebuffer();
     gl.bindFramebuffer(gl.FRAMEBUFFER, fb);
     for (let k = 0; k < n; k++) gl.framebufferTextureLayer(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0 + k, records, 0, first + k);
-    gl.drawBuffers(Array.from({ length: n }, (_, k) => gl.COLOR_ATTACHMENT0 + k));
+    gl.drawBuffers(Array.from({ length: outputs }, (_, k) => (k < n ? gl.COLOR_ATTACHMENT0 + k : gl.NONE)));
     gl.bindFramebuffer(gl.FRAMEBUFFER, null);
     return fb;
   }
@@ -74,9 +82,7 @@ export function createCompactPass(gl, ctx) {
       for (const [k, v] of [[gl.TEXTURE_MIN_FILTER, gl.NEAREST], [gl.TEXTURE_MAG_FILTER, gl.NEAREST]]) gl.texParameteri(gl.TEXTURE_2D_ARRAY, k, v);
       gl.bindTexture(gl.TEXTURE_2D_ARRAY, null);
       for (let first = 0; first < l.recordLayers; first += l.passLayers) {
-        const n = Math.min(l.passLayers, l.recordLayers - first);
-        passes.push({ fb: layersTarget(first, n), layers: n });
-        programFor(n);
+        passes.push({ fb: layersTarget(first, Math.min(l.passLayers, l.recordLayers - first), l.passLayers), layers: l.passLayers });
       }
       if (passes.length > 1) {
         const tex = storageTexture(gl, tracker, gl.RGBA32UI, l.recordWidth, l.recordHeight);

@@ -22,6 +22,8 @@ export function createDepthBoundsPass(gl, ctx) {
   const locs = program ? frameLocations(gl, program, ['clDepth', 'clDepthParams', 'clDepthValid']) : {};
   const vao = tracker.vertexArray();
   const targets = targetSet(gl, tracker);
+  // Without a depth the tiles are plain; once written so, frames without a depth skip the pass.
+  let plain = false;
 
   return {
     /** what each tile's lists serve (glsl/tiles.glsl) */
@@ -32,13 +34,15 @@ export function createDepthBoundsPass(gl, ctx) {
     resize(layout) {
       targets.release();
       targets.add(gl.RGBA32UI, ctx.enabled ? layout.tilesX : 1, ctx.enabled ? layout.tilesY : 1, [0, 0, 0, 0], ctx.enabled);
+      plain = false;
     },
     /**
      * @param {import('../glsl/frameUniforms.js').FrameUniforms} u the frame (its clProjZ turns depth into view depth)
      * @param {DepthInput | null} depth
      */
     run(u, depth) {
-      if (!program) return;
+      if (!program || (!depth && plain)) return;
+      plain = !depth;
       const t = targets.list[0];
       gl.bindVertexArray(vao);
       gl.bindFramebuffer(gl.FRAMEBUFFER, t.fb);

@@ -136,15 +136,15 @@ export function maskFormatInfo(gl, f) {
 
 /**
  * The layout facts every program gets as CL_* defines (alongside its own switches).
- * @param {MaskFormatInfo} mask @param {number} capacity
+ * @param {MaskFormatInfo} mask
  * @returns {Record<string, number | boolean>}
  */
-export function layoutDefines(mask, capacity) {
+export function layoutDefines(mask) {
   /** @type {Record<string, number | boolean>} */
   const d = {
     CL_LIGHT_TEXELS: LIGHT_TEXELS, CL_LIGHTS_PER_ROW: LIGHTS_PER_ROW, CL_SPOT_TEST: SPOT_TEST,
     CL_BOUNDS_TEXELS: BOUNDS_TEXELS, CL_BOUNDS_PER_ROW: BOUNDS_PER_ROW,
-    CL_RECORD_HEADER_UINTS: RECORD_HEADER_UINTS, CL_RECORD_LAYERS: recordTexels(capacity), CL_CAPACITY: capacity,
+    CL_RECORD_HEADER_UINTS: RECORD_HEADER_UINTS,
     CL_REFINE: REFINE, CL_REFINE_BITS: REFINE_BITS, CL_LEVELS: LEVELS,
     CL_BITS: mask.bits, CL_MASK_FLOAT: mask.float,
   };
@@ -219,7 +219,8 @@ export function computeLayout(p) {
     throw new RangeError(`maxLightsPerCluster=${p.capacity} needs ${layers} record layers, this device allows ` +
       `MAX_ARRAY_TEXTURE_LAYERS=${p.maxLayers}: maxLightsPerCluster must be at most ${maxCapacity(p.maxLayers)}`);
   }
-  const passLayers = Math.max(1, Math.min(MAX_PASS_LAYERS, p.maxDrawBuffers, layers));
+  // Not fewer for a small record: one program then serves every capacity (src/adaptive.js changes it).
+  const passLayers = Math.max(1, Math.min(MAX_PASS_LAYERS, p.maxDrawBuffers));
   const tileColumns = Math.ceil(p.slices / 2);
   const tilesPerRow = Math.floor(Math.min(M, 4096) / tileColumns);
   if (tilesPerRow < 1) throw new RangeError(`slices=${p.slices}: a tile's records need ${tileColumns} texels in a row, more than MAX_TEXTURE_SIZE=${M}`);

@@ -13,6 +13,7 @@ import { maskSelfTest } from './maskSelfTest.js';
 import { createOccupancyPass } from './occupancy.js';
 import { createFinishTimers } from './finishTimers.js';
 import { createSliceLevelsPass } from './sliceLevels.js';
+import { createStatsPass } from './stats.js';
 import { createPassTimers } from './timers.js';
 
 /**
@@ -41,8 +42,9 @@ import { createPassTimers } from './timers.js';
 
 /**
  * @param {WebGL2RenderingContext} gl @param {import('../gl/tracker.js').Tracker} tracker
- * @param {{wanted: 'auto' | 'rgba8' | 'float', capacity: number, occupancy: boolean, maxLights: number,
- *          checkErrors: boolean, gpuTimers: boolean | 'finish', depthCulling: 'off' | 'behind' | 'range'}} o
+ * @param {{wanted: 'auto' | 'rgba8' | 'float', occupancy: boolean, maxLights: number, checkErrors: boolean,
+ *          gpuTimers: boolean | 'finish', depthCulling: 'auto' | 'off' | 'behind' | 'range', stats: boolean}} o stats: reduce every frame's
+ *          records to statistics read back frames later (passes/stats.js), for the grid controller
  */
 export function createPipeline(gl, tracker, o) {
   /** @type {Record<string, {ok: boolean, reason: string}>} */ const selfTest = {};
@@ -59,9 +61,9 @@ export function createPipeline(gl, tracker, o) {
   const mask = maskFormatInfo(gl, format);
   /** @type {Record<string, string | number | boolean>} */
   const defines = {
-    ...layoutDefines(mask, o.capacity), CL_OCCUPANCY: o.occupancy,
+    ...layoutDefines(mask), CL_OCCUPANCY: o.occupancy,
     CL_SPOTS: true, CL_OVERFLOW: true, // the general forward chunk; variants switch these off
-    CL_DEPTH_CULLING: ['off', 'behind', 'range'].indexOf(o.depthCulling),
+    CL_DEPTH_CULLING: ['off', 'behind', 'range', 'auto'].indexOf(o.depthCulling) === 1 ? 1 : o.depthCulling === 'off' ? 0 : 2,
   };
   const ctx = { tracker, sources, defines };
   const bounds = createLightBoundsPass(gl, { ...ctx, maxLights: o.maxLights });
@@ -70,7 +72,9 @@ export function createPipeline(gl, tracker, o) {
   const occupancy = createOccupancyPass(gl, { ...ctx, enabled: o.occupancy });
   const compact = createCompactPass(gl, ctx);
   const depthPass = createDepthBoundsPass(gl, { ...ctx, enabled: o.depthCulling !== 'off' });
-  const passes = [depthPass, bounds, raster, levels, occupancy, compact];
+  const stats = createStatsPass(gl, ctx);
+  const passes = [depthPass, bounds, raster, levels, occupancy, compact, stats];
+  let frames = 0;
   const timers = o.gpuTimers === 'finish' ? createFinishTimers(gl, tracker) : createPassTimers(gl, tracker, o.gpuTimers);
   /** @type {import('./layout.js').Layout | null} */ let layout = null;
 
@@ -108,6 +112,12 @@ export function createPipeline(gl, tracker, o) {
     get tiles() { return depthPass.tiles; },
     get tilesFramebuffer() { return depthPass.framebuffer; },
     get layout() { return layout; },
+    /** Record statistics of a recent frame (passes/stats.js), or null. */
+    get stats() { return stats.latest; },
+    /** The layout generation statistics must match to speak of the grid in use. */
+    get statsLayout() { return stats.layout; },
+    /** Take statistics that have arrived (call before a frame's work is queued: never waits). */
+    pollStats() { stats.poll(); },
     /** @param {import('./layout.js').Layout} l */
     resize(l) {
       layout = l;
@@ -131,7 +141,9 @@ export function createPipeline(gl, tracker, o) {
           tileMask: raster.tileMask, sliceMask: raster.sliceMask, sliceLevels: levels.texture, tileOcc: occupancy.tileOcc, sliceOcc: occupancy.sliceOcc,
           bounds: bounds.texture, tiles: depthPass.tiles,
         }));
+        if (o.stats && !stats.busy) step('stats', () => stats.run(u, /** @type {WebGLTexture} */ (compact.texture), frames));
       }
+      frames++;
       timers.end();
     },
     /**

@@ -10,7 +10,7 @@ import { baseState, restoreState, saveState } from '../gl/state.js';
 import { createTracker } from '../gl/tracker.js';
 import { emptyFrameUniforms } from '../glsl/frameUniforms.js';
 import { sources } from '../glsl/manifest.js';
-import { computeLayout, memoryOf } from '../passes/layout.js';
+import { computeLayout, maxCapacity, memoryOf } from '../passes/layout.js';
 import { createPipeline } from '../passes/pipeline.js';
 import * as check from './check.js';
 import { bindChunkUniforms, chunkSource, chunkTextures, chunkTextureValues } from './chunk.js';
@@ -19,6 +19,7 @@ import { cpuLists } from './cpuCulling.js';
 import { debugReadback } from './debugReadback.js';
 import { createDepthPrepass } from './depthPrepass.js';
 import { createForwardProgram } from './forwardProgram.js';
+import { createGridController } from './adaptive.js';
 import { checkCamera, prepareFrame, sameKey } from './frame.js';
 import { createLightSource } from './lightSource.js';
 import { createLightStore } from './lightStore.js';
@@ -45,7 +46,8 @@ export function createClusteredLighting(gl, options) {
   const maxLayers = gl.getParameter(gl.MAX_ARRAY_TEXTURE_LAYERS);
   const maxDrawBuffers = Math.min(gl.getParameter(gl.MAX_DRAW_BUFFERS), gl.getParameter(gl.MAX_COLOR_ATTACHMENTS));
   const o = parseOptions(options, maxLayers);
-  const { maxLights, tileSize, slices, capacity, occupancy, depthCulling } = o;
+  const { maxLights, slices, occupancy, depthCulling } = o;
+  const grids = createGridController({ tileSize: o.tileSize, capacity: o.capacity, maxCapacity: maxCapacity(maxLayers) });
   let culling = o.culling, lodPixels = o.lodPixels;
 
   const tracker = createTracker(gl);
@@ -73,7 +75,7 @@ export function createClusteredLighting(gl, options) {
     const snap = saveState(gl, true); // creation: exact restore, a one-time cost
     try {
       baseState(gl);
-      pipe = createPipeline(gl, tracker, { wanted: o.maskFormat, capacity, occupancy, maxLights, checkErrors: o.checkErrors, gpuTimers: o.gpuTimers, depthCulling });
+      pipe = createPipeline(gl, tracker, { wanted: o.maskFormat, occupancy, maxLights, checkErrors: o.checkErrors, gpuTimers: o.gpuTimers, depthCulling, stats: grids.adaptive });
       store.allocate(); // (re)uploads every light from the CPU copy at the next update()
       if (layout) pipe.resize(layout);
       stale = true;
@@ -85,10 +87,43 @@ export function createClusteredLighting(gl, options) {
     }
   }
 
-  /** @param {number} w @param {number} h */
-  function layoutFor(w, h) {
+  /** @param {number} w @param {number} h @param {number} tileSize @param {number} capacity */
+  function layoutFor(w, h, tileSize, capacity) {
     return computeLayout({ width: w, height: h, tileSize, slices, maxLights, capacity, mask: pipe.mask, maxTextureSize: maxTex, maxDrawBuffers, maxLayers,
       occupancy, depthCulling: depthCulling !== 'off', memoryBudget: o.memoryBudget });
+  }
+
+  /** Put a new layout in use (every grid-sized target reallocated); GL state given back. @param {import('../passes/layout.js').Layout} next */
+  function applyLayout(next) {
+    layout = next;
+    if (gl.isContextLost()) return;
+    const snap = saveState(gl, o.preserveAll);
+    try {
+      stale = true;
+      pipe.resize(next);
+    } finally {
+      restoreState(gl, snap, tracker.released);
+    }
+  }
+
+  /**
+   * The grid controller's decision from statistics frames old (src/adaptive.js). A grid it
+   * cannot lay out (over a device limit or the memory budget) is kept out of use: the current one stays.
+   */
+  function adapt() {
+    if (!grids.adaptive || !layout) return false;
+    const before = [grids.tileSize, grids.capacity];
+    pipe.pollStats();
+    const s = pipe.stats;
+    if (!grids.observe(s && s.layout === pipe.statsLayout ? s : null)) return false;
+    try {
+      applyLayout(layoutFor(size[0], size[1], grids.tileSize, grids.capacity));
+      return true;
+    } catch (e) {
+      if (!(e instanceof RangeError)) throw e;
+      grids.restore(before[0], before[1]);
+      return false;
+    }
   }
 
   function alive() {
@@ -107,8 +142,8 @@ export function createClusteredLighting(gl, options) {
   const api = {
     /** Mask format in use after the self-test: 'float' or 'rgba8'. */
     get maskFormat() { return pipe.format; },
-    /** Light indices a cluster record holds; more lights in a cluster take the (exact, slower) mask walk. */
-    get capacity() { return capacity; },
+    /** Light indices a cluster record holds now; more lights in a cluster take the (exact, slower) mask walk. */
+    get capacity() { return grids.capacity; },
     /** Store capacity. */
     get maxLights() { return maxLights; },
     /** 'gpu' or 'cpu' (see the culling option). */
@@ -191,17 +226,10 @@ export function createClusteredLighting(gl, options) {
       check.int('width', width, 1, maxTex);
       check.int('height', height, 1, maxTex);
       if (layout && size[0] === width && size[1] === height) return; // unchanged: nothing to do
-      const next = layoutFor(width, height); // throws before anything changes
-      layout = next;
+      const tileSize = grids.forViewport(width, height);
+      const next = layoutFor(width, height, tileSize, grids.capacity); // throws before anything changes
       size = [width, height];
-      if (gl.isContextLost()) return;
-      const snap = saveState(gl, o.preserveAll);
-      try {
-        stale = true;
-        pipe.resize(next);
-      } finally {
-        restoreState(gl, snap, tracker.released);
-      }
+      applyLayout(next);
     },
 
     /**
@@ -221,10 +249,11 @@ export function createClusteredLighting(gl, options) {
         api.resize(gl.drawingBufferWidth, gl.drawingBufferHeight);
       }
       const count = lights.count;
-      const p = prepareFrame({
-        camera: cam, size, layout: /** @type {import('../passes/layout.js').Layout} */ (layout), tileSize, slices, sliceNear: o.sliceNear,
-        lodPixels, origin: store.origin, count, spots: lights.spots, capacity, cpu: culling === 'cpu', uniforms,
+      const prepare = () => prepareFrame({
+        camera: cam, size, layout: /** @type {import('../passes/layout.js').Layout} */ (layout), tileSize: grids.tileSize, slices, sliceNear: o.sliceNear,
+        lodPixels, origin: store.origin, count, spots: lights.spots, capacity: grids.capacity, cpu: culling === 'cpu', uniforms,
       });
+      let p = prepare();
       features = p.features;
       grid = p.grid;
       lastCount = count;
@@ -236,13 +265,15 @@ export function createClusteredLighting(gl, options) {
       }
       lastKey = null;
       if (gl.isContextLost()) return;
+      // A frame that runs the passes first lets the grid follow the statistics of frames before.
+      if (adapt()) { p = prepare(); grid = p.grid; features = p.features; }
       const snap = saveState(gl, o.preserveAll);
       try {
         baseState(gl);
         gl.activeTexture(gl.TEXTURE0);
         if (culling === 'cpu') {
           store.upload(); // the forward pass still reads the light store
-          const made = cpuLists(p.grid, /** @type {any} */ (layout), viewLights(p.view, store.data, count), capacity, pipe.mask);
+          const made = cpuLists(p.grid, /** @type {any} */ (layout), viewLights(p.view, store.data, count), grids.capacity, pipe.mask);
           pipe.runCpu(p.frame, made);
           cpuRecordWords = made.records;
         } else {
@@ -292,7 +323,7 @@ export function createClusteredLighting(gl, options) {
     /** Names of the chunk's sampler uniforms (for applications that assign units themselves). */
     textureUniforms: textureNames,
 
-    ...debugReadback(gl, tracker, () => ({ pipe, grid, layout, capacity, culling, depthCulling: depthCulling !== 'off', frame: frames, lightCount: lastCount, cpuRecordWords }), alive),
+    ...debugReadback(gl, tracker, () => ({ pipe, grid, layout, capacity: grids.capacity, culling, depthCulling: depthCulling !== 'off', frame: frames, lightCount: lastCount, cpuRecordWords }), alive),
 
     /**
      * Run a depth pre-pass into the module's own depth texture (the shaded viewport's size):
@@ -345,9 +376,10 @@ export function createClusteredLighting(gl, options) {
     /** What was chosen and what it costs. */
     get info() {
       return {
-        maskFormat: pipe.format, selfTest: { ...pipe.selfTest }, capacity, maxLights, occupancy, culling,
+        maskFormat: pipe.format, selfTest: { ...pipe.selfTest }, capacity: grids.capacity, maxLights, occupancy, culling,
         gpuTimers: pipe.timers.available, framesSkipped: skipped,
-        grid: layout ? { tilesX: layout.tilesX, tilesY: layout.tilesY, slices, tileSize, clusters: layout.clusters } : null,
+        grid: layout ? { tilesX: layout.tilesX, tilesY: layout.tilesY, slices, tileSize: grids.tileSize, clusters: layout.clusters, adaptive: grids.adaptive } : null,
+        stats: pipe.stats,
         memory: layout ? memoryOf(layout, pipe.mask, occupancy, depthCulling !== 'off') : null,
         limits: { MAX_TEXTURE_SIZE: maxTex, MAX_ARRAY_TEXTURE_LAYERS: maxLayers, MAX_DRAW_BUFFERS: maxDrawBuffers },
         liveObjects: tracker.live(),

@@ -26,7 +26,7 @@ import { makeGrid, nearFarFromProjection, projectionParams } from './reference/g
 
 /**
  * Check an update() camera; near/far come from the matrix where it is a standard perspective.
- * @param {unknown} camera @param {'off' | 'behind' | 'range'} depthCulling
+ * @param {unknown} camera @param {'auto' | 'off' | 'behind' | 'range'} depthCulling
  * @returns {CheckedCamera}
  */
 export function checkCamera(camera, depthCulling) {
@@ -48,7 +48,7 @@ export function checkCamera(camera, depthCulling) {
     if (!(depth.texture instanceof WebGLTexture)) throw new TypeError(`camera.depth.texture=${check.show(depth.texture)}, must be a WebGLTexture (depth of the shaded viewport)`);
     check.num('camera.depth.clearDepth', depth.clearDepth, 0, 1);
     check.bool('camera.depth.zeroToOne', depth.zeroToOne);
-    if (depthCulling === 'off') throw new TypeError('camera.depth: create with depthCulling "behind" or "range" to use the scene depth');
+    if (depthCulling === 'off') throw new TypeError('camera.depth: this clustered lighting was created with depthCulling "off"; create it with "auto" (the default), "range" or "behind" to use the scene depth');
   }
   return { view, projection, near, far, depth };
 }
@@ -70,7 +70,7 @@ function fillUniforms(u, g, layout, view, count) {
   const words = Math.ceil(count / layout.bitsPerTexel);
   u.clCounts.set([count, words, Math.ceil(words / 32), g.lodPixels]);
   u.clMaskLayout.set([layout.tileMask.perRow, layout.sliceMask.perRow, layout.tileOcc.perRow, layout.sliceOcc.perRow]);
-  u.clRecordLayout.set([layout.tilesPerRow, layout.tileColumns, 0, 0]);
+  u.clRecordLayout.set([layout.tilesPerRow, layout.tileColumns, layout.capacity, 0]);
 }
 
 /**

@@ -8,11 +8,15 @@ import { MAX_LIGHTS, maxCapacity } from '../passes/layout.js';
  * Options of createClusteredLighting. Unknown keys are rejected.
  * @typedef {object} ClusteredLightingOptions
  * @property {number} [maxLights] capacity of the light store, 1..65536 (default 1024)
- * @property {number} [tileSize] tile edge in pixels, 1..4096 (default 32)
- * @property {number} [slices] depth slices, 1..1024 (default 24)
+ * @property {number | 'auto'} [tileSize] tile edge in pixels, 1..4096; 'auto': picked from the viewport and then from how many
+ *   lights the clusters hold (src/adaptive.js) (default 'auto')
+ * @property {number} [slices] clusters per tile: the depth slices of the plain grid, 1..1024; depth-aware culling refines
+ *   each into up to 4 (default 16)
  * @property {number | null} [sliceNear] view depth where slice 0 ends; null: far/500 clamped to [near, 1000*near] (default null)
- * @property {number} [maxLightsPerCluster] record capacity, 1..(8*MAX_ARRAY_TEXTURE_LAYERS-2): at least 2046 on every
- *   WebGL2 device (default 126). A cluster with more lights is still shaded with all of them (slower mask walk).
+ * @property {number | 'auto'} [maxLightsPerCluster] record capacity, 1..(8*MAX_ARRAY_TEXTURE_LAYERS-2): at least 2046 on
+ *   every WebGL2 device; 'auto': 62, grown to hold the fullest cluster (a few frames after it overflows) and shrunk when
+ *   the clusters stay far below it (default 'auto'). A cluster with more lights is still shaded with all of them (a
+ *   slower mask walk).
  * @property {'auto' | 'rgba8' | 'float'} [maskFormat] 'auto' picks float if its self-test passes, else rgba8 (default 'auto')
  * @property {boolean} [occupancy] build per-word occupancy so loops skip empty mask words (default true)
  * @property {boolean} [checkErrors] debugging: call gl.getError() after every pass and throw naming the pass.
@@ -20,10 +24,12 @@ import { MAX_LIGHTS, maxCapacity } from '../passes/layout.js';
  * @property {boolean | 'finish'} [gpuTimers] true: time each pass with EXT_disjoint_timer_query_webgl2 where present;
  *   results arrive frames later in `gpuTimes` (polled, never waited for). 'finish': profiling in any browser, each
  *   pass bracketed by gl.finish() and timed on the clock (stalls every pass: perturbs what it measures) (default false)
- * @property {'off' | 'behind' | 'range'} [depthCulling] use the scene's depth (camera.depth in update()): per-tile depth
- *   ranges cull lights and skip empty clusters, and the slicing adapts to the visible depths, all on the GPU.
- *   'behind' culls only what lies behind the opaque depth (transparent surfaces stay right); 'range' also what lies
- *   in front of it (only for shading opaque surfaces) (default 'off')
+ * @property {'auto' | 'off' | 'behind' | 'range'} [depthCulling] use the scene's depth when update() gets one (camera.depth):
+ *   each tile's lists then serve only the depths its geometry shows, in clusters up to 4 times finer, and tiles and
+ *   clusters without geometry cost nothing. Exact for every surface: a fragment outside its tile's depths (a transparent
+ *   one in front, say) walks the masks instead. 'auto' and 'range': the depths of the geometry; 'behind': everything in
+ *   front of the farthest too (cheaper where much transparency lies in front, tighter nowhere); 'off': camera.depth is
+ *   refused (default 'auto')
  * @property {number} [lodPixels] light level of detail, off by default: a light whose volume projects narrower than
  *   this many pixels is skipped (its few pixels lose its light). 0..4096 (default 0: off)
  * @property {'bindings' | 'all'} [preserveState] what update() gives back: 'bindings' restores every binding, enable,
@@ -38,7 +44,7 @@ import { MAX_LIGHTS, maxCapacity } from '../passes/layout.js';
 
 /** @type {Required<ClusteredLightingOptions>} */
 export const DEFAULT_OPTIONS = Object.freeze({
-  maxLights: 1024, tileSize: 32, slices: 24, sliceNear: null, maxLightsPerCluster: 126, maskFormat: 'auto', occupancy: true, checkErrors: false, gpuTimers: false, depthCulling: 'off', lodPixels: 0, preserveState: 'bindings', culling: 'gpu', memoryBudget: 256,
+  maxLights: 1024, tileSize: 'auto', slices: 16, sliceNear: null, maxLightsPerCluster: 'auto', maskFormat: 'auto', occupancy: true, checkErrors: false, gpuTimers: false, depthCulling: 'auto', lodPixels: 0, preserveState: 'bindings', culling: 'gpu', memoryBudget: 256,
 });
 
 /** @param {unknown} v @returns {boolean | 'finish'} */
@@ -56,10 +62,10 @@ export function parseOptions(options, maxLayers) {
   if (o.sliceNear !== null) check.num('sliceNear', o.sliceNear, 0, Infinity, { minOpen: true });
   return {
     maxLights: check.int('maxLights', o.maxLights, 1, MAX_LIGHTS),
-    tileSize: check.int('tileSize', o.tileSize, 1, 4096),
+    tileSize: o.tileSize === 'auto' ? /** @type {const} */ ('auto') : check.int('tileSize', o.tileSize, 1, 4096),
     slices: check.int('slices', o.slices, 1, 1024),
     sliceNear: o.sliceNear,
-    capacity: check.int('maxLightsPerCluster', o.maxLightsPerCluster, 1, maxCapacity(maxLayers)),
+    capacity: o.maxLightsPerCluster === 'auto' ? /** @type {const} */ ('auto') : check.int('maxLightsPerCluster', o.maxLightsPerCluster, 1, maxCapacity(maxLayers)),
     maskFormat: check.oneOf('maskFormat', o.maskFormat, /** @type {const} */ (['auto', 'rgba8', 'float'])),
     occupancy: check.bool('occupancy', o.occupancy),
     checkErrors: check.bool('checkErrors', o.checkErrors),
@@ -67,7 +73,7 @@ export function parseOptions(options, maxLayers) {
     culling: check.oneOf('culling', o.culling, /** @type {const} */ (['gpu', 'cpu'])),
     lodPixels: check.int('lodPixels', o.lodPixels, 0, 4096),
     preserveAll: check.oneOf('preserveState', o.preserveState, /** @type {const} */ (['bindings', 'all'])) === 'all',
-    depthCulling: check.oneOf('depthCulling', o.depthCulling, /** @type {const} */ (['off', 'behind', 'range'])),
+    depthCulling: check.oneOf('depthCulling', o.depthCulling, /** @type {const} */ (['auto', 'off', 'behind', 'range'])),
     memoryBudget: check.num('memoryBudget', o.memoryBudget, 1, 65536) * 1048576,
   };
 }

@@ -30,14 +30,17 @@ function plazaSetup(n, options = {}, counted = false) {
 }
 const countedSetup = (n, options = {}) => plazaSetup(n, options, true);
 
+/** A grid that does not adapt: no statistics are reduced and read back. */
+const FIXED = { tileSize: 16, maxLightsPerCluster: 126 };
+
 const SYNC_CALLS = ['readPixels', 'getBufferSubData', 'finish', 'clientWaitSync', 'getSyncParameter', 'getQueryParameter',
   'getError', 'getShaderParameter', 'checkFramebufferStatus', 'fenceSync', 'getShaderInfoLog', 'getProgramInfoLog'];
 
 describe('update()', () => {
-  test('issues no readback or sync call', () => {
+  test('issues no readback or sync call (a fixed grid)', () => {
     const { gl: raw } = makeContext(W, H);
     const w = countingContext(raw);
-    const cl = createClusteredLighting(w.gl, { maxLights: 1024 });
+    const cl = createClusteredLighting(w.gl, { maxLights: 1024, ...FIXED });
     cl.setLights(plazaLights(1024));
     cl.resize(W, H);
     // with an application program in use, as in a real frame
@@ -60,12 +63,35 @@ describe('update()', () => {
     cl.dispose();
   });
 
+  test('the adaptive grid only reads statistics back asynchronously: into a buffer, fenced, taken once signalled', async () => {
+    const { raw, w, cl } = countedSetup(1024);
+    w.reset(); // creation and the first frame build programs; the frames below must not
+    /** @type {string[]} */ const seq = [];
+    const wrap = (/** @type {string} */ name, /** @type {(...a: any[]) => any} */ check) => {
+      const f = /** @type {any} */ (w.gl)[name];
+      /** @type {any} */ (w.gl)[name] = (/** @type {any[]} */ ...a) => { check(a); const r = f(...a); seq.push(`${name}:${r}`); return r; };
+    };
+    wrap('readPixels', (a) => expect(typeof a[6]).toBe('number')); // an offset into the bound pack buffer: no copy back
+    wrap('clientWaitSync', (a) => expect(a[2]).toBe(0)); // never waits
+    wrap('getBufferSubData', () => expect(seq.at(-1)).toMatch(new RegExp(`clientWaitSync:(${raw.ALREADY_SIGNALED}|${raw.CONDITION_SATISFIED})`)));
+    for (let f = 0; f < 120 && !cl.info.stats; f++) { // Chromium signals a fence tens of milliseconds late
+      const c = camera({ eye: [f * 0.01, 12, 40], target: [0, 0, 0], aspect: W / H });
+      cl.update({ view: c.view, projection: c.projection });
+      await new Promise((r) => setTimeout(r, 20));
+    }
+    expect(cl.info.stats).not.toBeNull(); // statistics arrived, frames later
+    const used = [...w.calls.keys()].filter((n) => SYNC_CALLS.includes(n)).sort();
+    expect(used).toEqual(['clientWaitSync', 'fenceSync', 'getBufferSubData', 'readPixels']);
+    expect(raw.getError()).toBe(raw.NO_ERROR);
+    cl.dispose();
+  });
+
   test('GL calls per frame do not grow with the light count when lights are unchanged', () => {
     const counts = {};
     for (const n of [1024, 16384, 65536]) {
       const { gl: raw } = makeContext(W, H);
       const w = countingContext(raw);
-      const cl = createClusteredLighting(w.gl, { maxLights: n, maskFormat: 'rgba8' });
+      const cl = createClusteredLighting(w.gl, { maxLights: n, maskFormat: 'rgba8', ...FIXED });
       cl.setLights(plazaLights(n, { range: 0.5 }));
       cl.resize(W, H);
       cl.update(CAM); // uploads everything once
@@ -73,7 +99,7 @@ describe('update()', () => {
       cl.update(CAM2); // the camera moved: every pass runs, no light is uploaded
       counts[n] = w.total();
       expect(w.calls.get('texSubImage2D') || 0).toBe(1); // the GPU-side copy of the bounds, no light upload
-      expect(w.calls.get('drawArrays')).toBe(8); // bounds, 2 rasters, slice levels, 2 occupancy, 2 compaction passes
+      expect(w.calls.get('drawArrays')).toBe(8); // bounds, 2 rasters, slice levels, 2 occupancy, 2 compaction passes (126 indices)
       // Changing 3 lights in one row uploads one span; in two rows, two.
       cl.setLight(5, { position: [1, 1, 1], range: 2 });
       cl.setLight(9, { position: [1, 1, 1], range: 2 });
@@ -104,7 +130,7 @@ describe('update()', () => {
       change();
       w.reset();
       cl.update(what === 'camera' ? CAM2 : CAM);
-      expect(w.calls.get('drawArrays') || w.calls.get('texSubImage2D') || 0, what).toBeGreaterThan(0);
+      expect(w.calls.get('drawArrays') || w.calls.get('texSubImage2D') || w.calls.get('texSubImage3D') || 0, what).toBeGreaterThan(0);
     }
     expect(raw.getError()).toBe(raw.NO_ERROR);
     cl.dispose();
@@ -307,7 +333,7 @@ describe('binding without twgl', () => {
         gl.useProgram(p);
         twgl.setBuffersAndAttributes(gl, r.programInfo, r.vertexArrayInfo);
         const next = cl.bindUniforms(p, 2);
-        expect(next).toBe(8);
+        expect(next).toBe(2 + cl.textureUniforms.length);
         gl.uniformMatrix4fv(gl.getUniformLocation(p, 'uViewProj'), false, f.viewProj);
         gl.uniform3fv(gl.getUniformLocation(p, 'uEye'), f.eye);
         gl.uniform3fv(gl.getUniformLocation(p, 'uAlbedo'), [0.8, 0.8, 0.8]);

@@ -38,7 +38,7 @@ const BAD = (cl, gl) => [
   ['unknown light key', () => cl.setLight(3, { position: P, range: 1, rnage: 2 }), TypeError, /light 3: unknown option "rnage", allowed: type, position, color/],
   ['unknown camera key', () => cl.update({ ...CAM, fov: 1 }), TypeError, /update camera: unknown option "fov", allowed: view, projection, near, far/],
   ['zero-size viewport', () => cl.resize(0, 10), RangeError, /width=0, must be an integer in 1\.\.\d+/],
-  ['grid over the memory budget', () => cl.resize(8192, 8192), RangeError, /8192x8192 with 262144 tiles of 16 px, 16 slices and 126 lights per cluster needs [\d.]+ MB of GPU memory \(records [\d.]+ MB, .*\), more than memoryBudget=256.0 MB: use a larger tileSize/],
+  ['grid over the memory budget', () => cl.resize(8192, 8192), RangeError, /8192x8192 with 262144 tiles of 16 px, 16 slices and 62 lights per cluster needs [\d.]+ MB of GPU memory \(records [\d.]+ MB, .*\), more than memoryBudget=256.0 MB: use a larger tileSize/],
   ['GPU light buffer too small', () => cl.useGpuLights({ buffer: smallBuffer(gl), count: 10 }), RangeError, /useGpuLights count=10 needs a buffer of 480 bytes \(48 per light\), this one has 96 \(2 lights\)/],
   ['GPU lights: texture and buffer', () => cl.useGpuLights({ buffer: smallBuffer(gl), texture: gl.createTexture(), count: 1 }), TypeError, /pass exactly one of texture or buffer/],
   ['GPU lights: count above capacity', () => cl.useGpuLights({ buffer: smallBuffer(gl), count: 65 }), RangeError, /useGpuLights count=65, must be an integer in 0..64/],

@@ -102,7 +102,7 @@ test('without a depth this frame, depth culling changes nothing', async () => {
     cl.resize(W, H);
     cl.update({ view: cam.view, projection: cam.projection });
     lists.push((await cl.readClusters()).lists);
-    if (depthCulling === 'off') expect(() => cl.update({ view: cam.view, projection: cam.projection, depth: { texture: gl.createTexture() } })).toThrow(/create with depthCulling "behind" or "range"/);
+    if (depthCulling === 'off') expect(() => cl.update({ view: cam.view, projection: cam.projection, depth: { texture: gl.createTexture() } })).toThrow(/created with depthCulling "off"; create it with "auto" \(the default\), "range" or "behind"/);
     cl.dispose();
   }
   expect(lists[1]).toEqual(lists[0]);

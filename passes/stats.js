@@ -1,0 +1,107 @@
+// Pass stats: this frame's record statistics (largest count, sum, non-empty and overflowing
+// clusters) reduced on the GPU (glsl/stats.frag: a fragment per records row, then one), copied
+// into a pixel-pack buffer and fenced. No wait, ever: `poll()` (at the start of a later update(),
+// when the frames before have left the queue) takes the 16 bytes once the fence has signalled,
+// and until then no new statistics are started. The grid controller (src/adaptive.js) lives on
+// these: results a few frames old.
+
+import { buildProgram } from '../gl/program.js';
+import { targetSet } from '../gl/targets.js';
+import { applyFrame, frameLocations } from './frame.js';
+
+/**
+ * @typedef {{maxPerCluster: number, pairs: number, nonEmpty: number, overflowed: number, frame: number, layout: number}} RecordStats
+ *   layout: which layout they were made with (it counts resizes), so that statistics of an old grid are not taken for the new
+ */
+
+/**
+ * @param {WebGL2RenderingContext} gl @param {import('./frame.js').PassContext} ctx
+ */
+export function createStatsPass(gl, ctx) {
+  const { tracker } = ctx;
+  /** @param {boolean} rows */
+  const build = (rows) => {
+    const program = buildProgram(gl, tracker, { pass: 'stats', vert: 'fullscreen.vert', frag: 'stats.frag', sources: ctx.sources, defines: { ...ctx.defines, CL_STATS_ROWS: rows } });
+    return { program, locs: frameLocations(gl, program, ['clRecords', 'clStatsRows', 'clStatsSize']) };
+  };
+  const programs = [build(true), build(false)];
+  const vao = tracker.vertexArray();
+  const targets = targetSet(gl, tracker);
+  const pbo = tracker.buffer();
+  gl.bindBuffer(gl.PIXEL_PACK_BUFFER, pbo);
+  gl.bufferData(gl.PIXEL_PACK_BUFFER, 16, gl.STREAM_READ);
+  gl.bindBuffer(gl.PIXEL_PACK_BUFFER, null);
+  /** @type {{sync: WebGLSync, frame: number, layout: number} | null} */ let pending = null;
+  /** @type {RecordStats | null} */ let latest = null;
+  let w = 0, h = 0, generation = 0;
+
+  return {
+    /** The newest statistics that arrived, or null. */
+    get latest() { return latest; },
+    /** Which layout is in use (statistics of another say nothing about it). */
+    get layout() { return generation; },
+    /** Is a readback still in flight (then run() starts none)? */
+    get busy() { return !!pending; },
+    /** @param {import('./layout.js').Layout} layout */
+    resize(layout) {
+      targets.release();
+      w = layout.recordWidth; h = layout.recordHeight;
+      targets.add(gl.RGBA32UI, 1, h, [0, 0, 0, 0]);
+      targets.add(gl.RGBA32UI, 1, 1, [0, 0, 0, 0]);
+      if (pending) { gl.deleteSync(pending.sync); pending = null; }
+      generation++;
+    },
+    /**
+     * Reduce this frame's records and start their readback (skipped while one is in flight).
+     * @param {import('../glsl/frameUniforms.js').FrameUniforms} u @param {WebGLTexture} records @param {number} frame
+     */
+    run(u, records, frame) {
+      if (pending) return;
+      gl.bindVertexArray(vao);
+      programs.forEach(({ program, locs }, k) => {
+        const t = targets.list[k];
+        gl.bindFramebuffer(gl.FRAMEBUFFER, t.fb);
+        gl.viewport(0, 0, t.w, t.h);
+        gl.useProgram(program);
+        applyFrame(gl, locs, u);
+        gl.activeTexture(gl.TEXTURE0);
+        gl.bindTexture(gl.TEXTURE_2D_ARRAY, records);
+        gl.uniform1i(locs.clRecords, 0);
+        gl.activeTexture(gl.TEXTURE1);
+        gl.bindTexture(gl.TEXTURE_2D, k === 1 ? targets.list[0].tex : null);
+        gl.uniform1i(locs.clStatsRows, 1);
+        gl.uniform2i(locs.clStatsSize, w, h);
+        gl.drawArrays(gl.TRIANGLES, 0, 3);
+      });
+      gl.bindTexture(gl.TEXTURE_2D, null);
+      gl.activeTexture(gl.TEXTURE0);
+      gl.bindTexture(gl.TEXTURE_2D_ARRAY, null);
+      gl.bindBuffer(gl.PIXEL_PACK_BUFFER, pbo);
+      gl.readPixels(0, 0, 1, 1, gl.RGBA_INTEGER, gl.UNSIGNED_INT, 0); // into the pack buffer: queued, no wait
+      gl.bindBuffer(gl.PIXEL_PACK_BUFFER, null);
+      gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+      gl.bindVertexArray(null);
+      const sync = gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0);
+      gl.flush(); // a fence signals only once the commands before it are on their way
+      if (sync) pending = { sync, frame, layout: generation };
+    },
+    /** Take the statistics in flight if the GPU has made them (asks the fence; never waits). */
+    poll() {
+      if (!pending) return;
+      const r = gl.clientWaitSync(pending.sync, 0, 0);
+      if (r !== gl.ALREADY_SIGNALED && r !== gl.CONDITION_SATISFIED) return;
+      const out = new Uint32Array(4);
+      gl.bindBuffer(gl.PIXEL_PACK_BUFFER, pbo);
+      gl.getBufferSubData(gl.PIXEL_PACK_BUFFER, 0, out);
+      gl.bindBuffer(gl.PIXEL_PACK_BUFFER, null);
+      gl.deleteSync(pending.sync);
+      latest = { maxPerCluster: out[0], pairs: out[1], nonEmpty: out[2], overflowed: out[3], frame: pending.frame, layout: pending.layout };
+      pending = null;
+    },
+    dispose() {
+      targets.release();
+      for (const o of [...programs.map((p) => p.program), vao, pbo]) tracker.release(o);
+      if (pending) { gl.deleteSync(pending.sync); pending = null; }
+    },
+  };
+}
