@@ -9,7 +9,8 @@
 //
 //   --browser chromium|firefox   (default chromium)
 //   --scene plaza|street|indoor  --lights N  --size WxH  --eps E (range = sqrt(1/E); default the scene's)
-//   --config NAME=JSON           library options of one configuration (repeatable; default: the defaults)
+//   --config NAME=JSON           library options of one configuration (repeatable; default: the defaults);
+//                                also "lean": true (the leanest forward variant), "prepass": true/false (the depth pre-pass)
 //   --frames N                   timed frames per configuration (default 12)
 //   --counts                     also count lights evaluated / reaching per fragment (slow at high counts)
 //   --min                        each pass's fastest frame instead of the median (a shared, loaded machine)
@@ -53,7 +54,8 @@ async function main() {
     const methods = o.configs.map((c) => ({
       page: 'ours', scene: o.scene, method: 'gpu-clustered', lights: o.lights, width: o.width, height: o.height, eps: o.eps,
       tileSize: undefined, slices: undefined, sliceNear: undefined, capacity: undefined, maskFormat: 'auto',
-      variant: c.options.lean ? { name: 'lean', lean: true } : null, options: Object.fromEntries(Object.entries(c.options).filter(([k]) => k !== 'lean')),
+      variant: c.options.lean ? { name: 'lean', lean: true } : null, options: Object.fromEntries(Object.entries(c.options).filter(([k]) => k !== 'lean' && k !== 'prepass')),
+      prepass: c.options.prepass,
       batch, profile: o.min ? 'min' : true, checkBuckets: false,
     }));
     const group = { reference: null, methods, protocol: { warmup: 3, frames: o.frames, minFrames: 3, budgetMs: 60_000 }, measure: { image: false, counting: o.counts } };

@@ -22,6 +22,7 @@ import { cameraMatrices, sceneDef } from './scene.js';
  * @property {number} batch lights per draw in the measurement passes
  * @property {boolean} [checkBuckets] also count reaching lights by a loop over all lights and compare
  * @property {Record<string, any>} [options] library options that override the grid's (bench/profile.mjs experiments)
+ * @property {boolean} [prepass] run the module's depth pre-pass and give update() its depth (default: when the variant or options ask for depth culling)
  * @property {boolean | 'min'} [profile] time every pass and the forward draw between full syncs (any browser; perturbing);
  *   'min': report each pass's fastest frame instead of the median
  */
@@ -36,7 +37,8 @@ function build(cfg) {
   const cl = createClusteredLighting(gl, {
     maxLights: Math.max(1, cfg.lights), tileSize: cfg.tileSize, slices: cfg.slices, sliceNear: cfg.sliceNear ?? null, maxLightsPerCluster: cfg.capacity,
     maskFormat: cfg.maskFormat, culling: cfg.method === 'cpu-clustered' ? 'cpu' : 'gpu', gpuTimers: cfg.profile ? 'finish' : true,
-    depthCulling: v.depthCulling ?? 'off', occupancy: v.occupancy ?? true, lodPixels: v.lodPixels ?? 0, ...(cfg.options || {}),
+    // what the case does not set stays the library's default (undefined options take the defaults)
+    depthCulling: v.depthCulling, occupancy: v.occupancy, lodPixels: v.lodPixels, ...(cfg.options || {}),
   });
   cl.setLights(def.lights);
   cl.resize(cfg.width, cfg.height);
@@ -74,7 +76,7 @@ export async function createOurs(cfg) {
   const renderer = createSceneRenderer(gl, cl, mesh, { variants: !!v.lean });
   const forward = createGpuTimer(gl, !!cfg.profile);
   const brute = cfg.method === 'brute-force';
-  const depthOn = (cfg.options?.depthCulling ?? v.depthCulling ?? 'off') !== 'off';
+  const depthOn = cfg.prepass ?? (cfg.options?.depthCulling ?? v.depthCulling ?? 'off') !== 'off';
   // Depth-aware culling: the module's depth pre-pass (a depth-only draw of the scene) every frame,
   // timed with the frame, then update() with that depth.
   const update = (/** @type {{view: any, projection: any}} */ c, /** @type {ArrayLike<number>} */ viewProj) =>
