@@ -10,7 +10,8 @@
 //                                  walk the cluster's light indices yourself (c.light)
 //   vec3 clShadeLightIndex(ClSurface s, int i)   light i at s; ClShading clPrepare(ClSurface s) and
 //   vec3 clShadeIndexAt(ClShading p, int i)      the same with the per-surface terms computed once
-// A fragment walks its cluster's record. It walks the tile's mask AND its fine slice's mask
+// A fragment walks its cluster's record, skipping (unfetched) every light whose depths miss the
+// fragment's depth step (records.glsl). It walks the tile's mask AND its fine slice's mask
 // instead (a superset, ascending: exact, slower) where the record cannot serve it: the cluster
 // holds more lights than the record (overflow), or, with depth-aware culling, the fragment lies
 // outside the depths its tile's lists serve (a surface the depth did not see: in front of the
@@ -30,7 +31,8 @@ struct ClCursor {
   int count;      // lights in the cluster (may exceed the capacity, clCapacity())
   bool overflow;  // walking the masks instead of the record (overflow, or no list for this depth)
   ivec2 record;   // the record's texel
-  int k;          // next record slot
+  uint step;      // the fragment's depth step in the record's depths
+  int k;          // next record entry
   ivec2 tile;
   int slice;      // the cluster within its tile (the slice, without depth-aware culling); -1: no list
   int fine;       // the fragment's fine slice
@@ -41,29 +43,36 @@ struct ClCursor {
   uvec4 bits;
 };
 
-// The cell of a shaded point: tile, fine slice, and the cluster slot in the tile (-1: no list).
-// The tile is that of the point's own projection, not of the pixel: one point then decides tile
-// and slice, even where interpolation drifts from the pixel centre (huge clipped triangles on
-// very large viewports). Normally the two agree to a fraction of a pixel.
-ivec4 clCellOf(vec2 fragCoord, vec3 position) {
+// The cell of a shaded point: tile, fine slice, the cluster slot in the tile (-1: no list) and
+// its view depth. The tile is that of the point's own projection, not of the pixel: one point
+// then decides tile and slice, even where interpolation drifts from the pixel centre (huge
+// clipped triangles on very large viewports). Normally the two agree to a fraction of a pixel.
+struct ClCell { ivec2 tile; int fine; int slot; float depth; };
+
+ClCell clCellOf(vec2 fragCoord, vec3 position) {
   vec3 v = (clView * vec4(position, 1.0)).xyz;
   float d = -v.z;
   vec2 p = d > 0.0 ? vec2(clPixelX(v.x / d), clPixelY(v.y / d)) : fragCoord;
   ivec2 t = clTileOfPixel(clamp(p, vec2(0.0), clScreen.xy - 0.5)); // clamp first: int() of a huge float is undefined
   int f = clFineSliceOfDepth(d);
-  return ivec4(t, f, clClusterSlot(clTileOf(t), d, f));
+  return ClCell(t, f, clClusterSlot(clTileOf(t), d, f), d);
 }
+
+// The fragment's depth step in a record whose first texel is h.
+uint clStepIn(uvec4 h, float d) { return clDepthStep(d, uintBitsToFloat(h.y), uintBitsToFloat(h.z)); }
 
 uint clRecordWord(ivec2 record, int u) { return texelFetch(clRecords, ivec3(record, u >> 2), 0)[u & 3]; }
 
 ClCursor clBegin(vec2 fragCoord, vec3 position) {
   ClCursor c;
-  ivec4 cell = clCellOf(fragCoord, position);
-  c.tile = cell.xy;
-  c.fine = cell.z;
-  c.slice = cell.w;
+  ClCell cell = clCellOf(fragCoord, position);
+  c.tile = cell.tile;
+  c.fine = cell.fine;
+  c.slice = cell.slot;
   c.record = clRecordTexel(c.tile.x + clGrid.x * c.tile.y, max(c.slice, 0));
-  c.count = clCounts.x == 0 || c.slice < 0 ? 0 : int(clRecordWord(c.record, 0));
+  uvec4 h = texelFetch(clRecords, ivec3(c.record, 0), 0);
+  c.step = clStepIn(h, cell.depth);
+  c.count = clCounts.x == 0 || c.slice < 0 ? 0 : int(h.x);
   c.overflow = clCounts.x > 0 && (c.slice < 0 || c.count > clCapacity());
   c.k = 0;
   c.light = -1;
@@ -77,10 +86,11 @@ ClCursor clBegin(vec2 fragCoord, vec3 position) {
 
 bool clNext(inout ClCursor c) {
   if (!c.overflow) {
-    if (c.k >= c.count) return false;
-    c.light = clRecordIndexOf(clRecordWord(c.record, clRecordUint(c.k)), c.k);
-    c.k++;
-    return true;
+    while (c.k < c.count) {
+      uint e = clRecordWord(c.record, clRecordUint(c.k++));
+      if (clEntryHolds(e, c.step)) { c.light = clEntryLight(e); return true; }
+    }
+    return false;
   }
 #if CL_OVERFLOW
   // The record cannot serve this fragment: walk the tile AND fine-slice masks (a superset,
@@ -140,10 +150,11 @@ vec3 clShadeLightIndex(ClSurface s, int i) { return clShadeIndexAt(clPrepare(s),
 // (measured: the walk alone 240-345 ms of a 310-390 ms frame at 4,096 lights).
 vec3 clShade(ClSurface s) {
   if (clCounts.x == 0) return vec3(0.0); // no lights: one branch, nothing fetched
-  ivec4 cell = clCellOf(gl_FragCoord.xy, s.position);
-  ivec2 rec = clRecordTexel(cell.x + clGrid.x * cell.y, max(cell.w, 0));
+  ClCell cell = clCellOf(gl_FragCoord.xy, s.position);
+  ivec2 rec = clRecordTexel(cell.tile.x + clGrid.x * cell.tile.y, max(cell.slot, 0));
   uvec4 t = texelFetch(clRecords, ivec3(rec, 0), 0);
-  int count = cell.w < 0 ? clCapacity() + 1 : int(t.x);
+  int count = cell.slot < 0 ? clCapacity() + 1 : int(t.x);
+  uint z = clStepIn(t, cell.depth);
   ClShading p = clPrepare(s);
   vec3 sum = vec3(0.0);
   if (count > clCapacity()) {
@@ -151,12 +162,12 @@ vec3 clShade(ClSurface s) {
     // No record for this fragment: walk the tile AND fine-slice masks (a superset, ascending);
     // never drops a light. The third deliberate copy of the mask walk (see compact.frag).
     for (int g = 0; g < clCounts.z; g++) {
-      uint words = clGroupWords(cell.xy, 0, cell.z, g);
+      uint words = clGroupWords(cell.tile, 0, cell.fine, g);
       while (words != 0u) {
         uint wb = clLowestBit(words);
         words ^= wb;
         int w = 32 * g + clBitIndex(wb);
-        uvec4 bits = clTileWord(cell.xy, w) & clSliceWord(0, cell.z, w);
+        uvec4 bits = clTileWord(cell.tile, w) & clSliceWord(0, cell.fine, w);
         for (int ch = 0; ch < 4; ch++) {
           uint b = bits[ch];
           while (b != 0u) {
@@ -174,8 +185,9 @@ vec3 clShade(ClSurface s) {
   }
   for (int k = 0; k < count; k++) {
     int u = clRecordUint(k);
-    if ((u & 3) == 0 && (k & 1) == 0) t = texelFetch(clRecords, ivec3(rec, u >> 2), 0); // next layer
-    sum += clShadeIndexAt(p, clRecordIndexOf(t[u & 3], k));
+    if ((u & 3) == 0) t = texelFetch(clRecords, ivec3(rec, u >> 2), 0); // next layer
+    uint e = t[u & 3];
+    if (clEntryHolds(e, z)) sum += clShadeIndexAt(p, clEntryLight(e));
   }
   return sum;
 }

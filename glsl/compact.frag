@@ -1,9 +1,10 @@
 #version 300 es
 // Pass compact: one fragment per cluster (compact.vert). AND the tile's mask with the slice
 // mask of the cluster's run of fine slices, walk the set bits in ascending order, keep the
-// lights whose sphere (and cone) meet the cluster's box, and write the record (records.glsl):
-// this pass's CL_PASS_LAYERS layers of it, uints [4 CL_PASS_LAYERS clPass, ...). Pass 0 writes
-// the count too; a later pass starts only for clusters whose count (clCounts0, the count layer
+// lights whose sphere (and cone) meet the cluster's box, and write the record (records.glsl),
+// each light with the depth steps of the cluster its sphere touches: this pass's
+// CL_PASS_LAYERS layers of it, uints [4 CL_PASS_LAYERS clPass, ...). Pass 0 writes the header
+// too; a later pass starts only for clusters whose count (clCounts0, the count layer
 // copied after pass 0) reaches its part, and stops when its part is full. Ascending order is what
 // makes the clustered image equal the brute-force loop (same additions in the same order).
 #include "common"
@@ -22,20 +23,23 @@ flat in int vTileIndex;
 
 CL_RECORD_OUTPUTS
 
-bool clCandidate(int i, vec4 slopes, vec2 depths) {
+// Does light i meet the cluster? Its entry's depth steps go to `steps`.
+bool clCandidate(int i, vec4 slopes, vec2 depths, out uvec2 steps) {
   vec4 sph = clBoundsTexel(i, CL_BOUNDS_SPHERE);
   vec4 sl = clBoundsTexel(i, CL_BOUNDS_SLICES);
   vec4 apex = vec4(0.0), axis = vec4(0.0);
   if (clIsSpot(sl.z)) { apex = clBoundsTexel(i, CL_BOUNDS_APEX); axis = clBoundsTexel(i, CL_BOUNDS_AXIS); }
+  float dc = -sph.z;
+  steps = clDepthSteps(dc - sph.w, dc + sph.w, depths.x, depths.y);
   return clLightMeetsCluster(slopes, depths, sph, sl.zw, apex, axis.xyz);
 }
 
 void main() {
   ivec2 at = ivec2(gl_FragCoord.xy) - clRecordTexel(vTileIndex, 0);
   int j = 2 * at.x + at.y;
-  // This pass holds indices [kLo, kHi) (uint u = CL_RECORD_HEADER_UINTS + k / 2, 4 uints a layer).
+  // This pass holds entries [kLo, kHi) (uint u = CL_RECORD_HEADER_UINTS + k, 4 uints a layer).
   int uLo = 4 * CL_PASS_LAYERS * clPass;
-  int kLo = max(0, 2 * (uLo - CL_RECORD_HEADER_UINTS)), kHi = min(clCapacity(), 2 * (uLo + 4 * CL_PASS_LAYERS - CL_RECORD_HEADER_UINTS));
+  int kLo = max(0, uLo - CL_RECORD_HEADER_UINTS), kHi = min(clCapacity(), uLo + 4 * CL_PASS_LAYERS - CL_RECORD_HEADER_UINTS);
   // A later pass has nothing to do where the count does not reach its part. (Not a discard: a
   // discarded lane still runs the loops below in SwiftShader; a loop bound of 0 does not.)
   bool todo = clPass == 0 || int(texelFetch(clCounts0, ivec2(gl_FragCoord.xy), 0).x) > kLo;
@@ -64,10 +68,11 @@ void main() {
           uint lb = clLowestBit(b);
           b ^= lb;
           int i = w * CL_BITS_PER_TEXEL + ch * CL_BITS + clBitIndex(lb);
-          if (clCandidate(i, slopes, cs.zw)) {
+          uvec2 steps;
+          if (clCandidate(i, slopes, cs.zw, steps)) {
             if (count >= kLo && count < kHi) {
               int u = clRecordUint(count) - uLo;
-              rec[u >> 2][u & 3] |= clRecordBits(i, count);
+              rec[u >> 2][u & 3] = clEntry(i, steps);
             }
             count++;
           }
@@ -75,6 +80,6 @@ void main() {
       }
     }
   }
-  if (clPass == 0) rec[0].x = uint(count);
+  if (clPass == 0) rec[0].xyz = uvec3(uint(count), floatBitsToUint(cs.z), floatBitsToUint(cs.w));
   CL_RECORD_WRITE
 }

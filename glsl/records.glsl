@@ -1,15 +1,17 @@
 // Cluster records (passes/layout.js): a cluster's record is the texel of its slot in every layer
-// of an RGBA32UI array texture, CL_RECORD_LAYERS layers, read as one run of uints (uint u is
-// channel u % 4 of layer u / 4). uint 0 is the cluster's light count (it may exceed the capacity,
-// clCapacity(): overflow); light index k is the low (even k) or high (odd k) 16 bits of uint
-// CL_RECORD_HEADER_UINTS + k / 2. A tile's clusters fill a band two texels high, slots j and
-// j + 1 one above the other: slot j of tile t is texel
-//   ((t % tilesPerRow) * columns + j / 2, 2 * (t / tilesPerRow) + j % 2),  columns = ceil(slices / 2),
-// so that the compaction pass draws whole 2x2 pixel quads of neighbouring clusters (a band one
-// texel high leaves half of every quad to helper invocations).
-uniform ivec4 clRecordLayout; // tiles per row, columns per tile, capacity (indices a record holds), 0
+// of an RGBA32UI array texture, read as one run of uints (uint u is channel u % 4 of layer u / 4).
+// Header: uint 0 the cluster's light count (it may exceed the capacity, clCapacity(): overflow),
+// uints 1, 2 the float bits of the depths d0, d1 (d1 < 0: open) the entries are measured in.
+// Entry k, uint CL_RECORD_HEADER_UINTS + k: light index (bits 0-15), and the first and last of
+// CL_DEPTH_STEPS steps of [d0, d1] the light's sphere touches (bits 16-23, 24-31): a fragment
+// whose depth step lies outside skips the light without fetching it.
+// A tile's clusters fill a band two texels high, slots j and j + 1 one above the other: slot j
+// of tile t is texel ((t % tilesPerRow) * columns + j / 2, 2 * (t / tilesPerRow) + j % 2),
+// columns = ceil(slices / 2), so that the compaction pass draws whole 2x2 pixel quads of
+// neighbouring clusters (a band one texel high leaves half of every quad to helper invocations).
+uniform ivec4 clRecordLayout; // tiles per row, columns per tile, capacity (entries a record holds), 0
 
-// Indices a record holds: a uniform, so that the capacity can grow with the scene without a
+// Entries a record holds: a uniform, so that the capacity can grow with the scene without a
 // new shader.
 int clCapacity() { return clRecordLayout.z; }
 
@@ -17,11 +19,28 @@ ivec2 clRecordTexel(int tile, int slot) {
   return ivec2((tile % clRecordLayout.x) * clRecordLayout.y + (slot >> 1), 2 * (tile / clRecordLayout.x) + (slot & 1));
 }
 
-// Which uint of the record holds index k.
-int clRecordUint(int k) { return CL_RECORD_HEADER_UINTS + (k >> 1); }
+// Which uint of the record holds entry k.
+int clRecordUint(int k) { return CL_RECORD_HEADER_UINTS + k; }
 
-// Index k out of the uint that holds it.
-int clRecordIndexOf(uint v, int k) { return int((k & 1) == 0 ? (v & 0xFFFFu) : (v >> 16)); }
+// The light of an entry.
+int clEntryLight(uint e) { return int(e & 0xFFFFu); }
 
-// The uint value that puts light i at index k (OR it into uint clRecordUint(k)).
-uint clRecordBits(int i, int k) { return uint(i) << uint(16 * (k & 1)); }
+// Does the entry's depth range hold depth step z?
+bool clEntryHolds(uint e, uint z) { return z >= ((e >> 16) & 0xFFu) && z <= (e >> 24); }
+
+// The depth step of view depth d in [d0, d1] (d1 < 0: open, every depth is step 0).
+uint clDepthStep(float d, float d0, float d1) {
+  if (!(d1 > d0)) return 0u;
+  return uint(clamp((d - d0) * (float(CL_DEPTH_STEPS) / (d1 - d0)), 0.0, float(CL_DEPTH_STEPS - 1)));
+}
+
+// The depth steps [lo, hi] that depths [a, b] touch, half a step wider each way (float rounding
+// here and in clDepthStep never loses a depth); every step for an open range.
+uvec2 clDepthSteps(float a, float b, float d0, float d1) {
+  if (!(d1 > d0)) return uvec2(0u, uint(CL_DEPTH_STEPS - 1));
+  float k = float(CL_DEPTH_STEPS) / (d1 - d0), top = float(CL_DEPTH_STEPS - 1);
+  return uvec2(clamp(floor((a - d0) * k - 0.5), 0.0, top), clamp(floor((b - d0) * k + 0.5), 0.0, top));
+}
+
+// The entry of light i with depth steps s.
+uint clEntry(int i, uvec2 s) { return uint(i) | (s.x << 16) | (s.y << 24); }

@@ -33,29 +33,39 @@ export const BOUNDS_PER_ROW = 256;
 
 /**
  * Cluster records (glsl/records.glsl): a record is one texel in each layer of an RGBA32UI array
- * texture, read as a run of uints: uint 0 holds the cluster's light count (which may exceed the
- * capacity: overflow), then two 16-bit light indices per uint, index k in uint
- * RECORD_HEADER_UINTS + (k >> 1), low half for even k. The compact pass writes up to 8 layers
- * at a time (one render target each), so a record of more layers takes more passes.
+ * texture, read as a run of uints. The header: uint 0 the cluster's light count (which may
+ * exceed the capacity: overflow), uints 1 and 2 the float bits of the view depths d0, d1 the
+ * entries' depths are measured in. Then one uint per light, entry k in uint RECORD_HEADER_UINTS + k:
+ * its index (16 bits), and the first and last of DEPTH_STEPS steps of [d0, d1] its sphere's
+ * depths touch (8 bits each), so that a fragment skips a light that cannot reach its depth
+ * without fetching it. The compact pass writes up to 8 layers at a time (one render target
+ * each), so a record of more layers takes more passes.
  */
-export const RECORD_HEADER_UINTS = 1;
-/** Light indices per record layer (4 uints of two 16-bit halves). */
-export const INDICES_PER_TEXEL = 8;
+export const RECORD_HEADER_UINTS = 3;
+/** Entries per record layer (4 uints). */
+export const ENTRIES_PER_TEXEL = 4;
+/** Steps the depths [d0, d1] of a cluster are cut into for the entries' depth ranges. */
+export const DEPTH_STEPS = 256;
 /** Render targets one compaction pass writes at most (MAX_DRAW_BUFFERS is 8 on the engines here, at least 4 anywhere). */
 export const MAX_PASS_LAYERS = 8;
 
-/** Record layers a cluster of `capacity` indices needs. @param {number} capacity */
+/** Record layers a cluster of `capacity` entries needs. @param {number} capacity */
 export function recordTexels(capacity) {
-  return Math.ceil((2 * RECORD_HEADER_UINTS + capacity) / INDICES_PER_TEXEL);
+  return Math.ceil((RECORD_HEADER_UINTS + capacity) / ENTRIES_PER_TEXEL);
+}
+
+/** Capacity of whole record layers holding at least n entries. @param {number} n */
+export function layerCapacity(n) {
+  return recordTexels(n) * ENTRIES_PER_TEXEL - RECORD_HEADER_UINTS;
 }
 
 /**
  * Largest record capacity the device can hold: records have at most MAX_ARRAY_TEXTURE_LAYERS
- * layers (256 at least in WebGL2: 2,046 lights).
+ * layers (256 at least in WebGL2: 1,021 lights).
  * @param {number} maxLayers MAX_ARRAY_TEXTURE_LAYERS
  */
 export function maxCapacity(maxLayers) {
-  return maxLayers * INDICES_PER_TEXEL - 2 * RECORD_HEADER_UINTS;
+  return maxLayers * ENTRIES_PER_TEXEL - RECORD_HEADER_UINTS;
 }
 
 /**
@@ -72,20 +82,33 @@ export function sliceLevelOffset(slices, m) {
 }
 
 /**
- * Index k of the record starting at words[base] (CPU side of glsl/records.glsl).
+ * Light index of entry k of the record starting at words[base] (CPU side of glsl/records.glsl).
  * @param {Uint32Array} words @param {number} base @param {number} k
  */
 export function readRecordIndex(words, base, k) {
-  const v = words[base + RECORD_HEADER_UINTS + (k >> 1)];
-  return k & 1 ? v >>> 16 : v & 0xffff;
+  return words[base + RECORD_HEADER_UINTS + k] & 0xffff;
 }
 
 /**
- * Put light i at index k of the record starting at words[base] (the slot must be zero).
- * @param {Uint32Array} words @param {number} base @param {number} k @param {number} i
+ * The depth steps [lo, hi] (of DEPTH_STEPS) of [d0, d1] that depths [a, b] touch, widened by half
+ * a step each way so that float32 rounding on the GPU (glsl/records.glsl clDepthStep) never puts
+ * a depth of [a, b] outside them. d1 = Infinity: every step.
+ * @param {number} a @param {number} b @param {number} d0 @param {number} d1
+ * @returns {[number, number]}
  */
-export function writeRecordIndex(words, base, k, i) {
-  words[base + RECORD_HEADER_UINTS + (k >> 1)] |= i << (16 * (k & 1));
+export function depthSteps(a, b, d0, d1) {
+  if (!(d1 < Infinity) || !(d1 > d0)) return [0, DEPTH_STEPS - 1];
+  const k = DEPTH_STEPS / (d1 - d0);
+  const clamp = (/** @type {number} */ v) => Math.min(DEPTH_STEPS - 1, Math.max(0, Math.floor(v)));
+  return [clamp((a - d0) * k - 0.5), clamp((b - d0) * k + 0.5)];
+}
+
+/**
+ * Put entry k (light i, depth steps [lo, hi]) into the record starting at words[base].
+ * @param {Uint32Array} words @param {number} base @param {number} k @param {number} i @param {number} lo @param {number} hi
+ */
+export function writeRecordEntry(words, base, k, i, lo, hi) {
+  words[base + RECORD_HEADER_UINTS + k] = (i | (lo << 16) | (hi << 24)) >>> 0;
 }
 
 /**
@@ -144,7 +167,7 @@ export function layoutDefines(mask) {
   const d = {
     CL_LIGHT_TEXELS: LIGHT_TEXELS, CL_LIGHTS_PER_ROW: LIGHTS_PER_ROW, CL_SPOT_TEST: SPOT_TEST,
     CL_BOUNDS_TEXELS: BOUNDS_TEXELS, CL_BOUNDS_PER_ROW: BOUNDS_PER_ROW,
-    CL_RECORD_HEADER_UINTS: RECORD_HEADER_UINTS,
+    CL_RECORD_HEADER_UINTS: RECORD_HEADER_UINTS, CL_DEPTH_STEPS: DEPTH_STEPS,
     CL_REFINE: REFINE, CL_REFINE_BITS: REFINE_BITS, CL_LEVELS: LEVELS,
     CL_BITS: mask.bits, CL_MASK_FLOAT: mask.float,
   };

@@ -112,7 +112,8 @@ export function decodeTiles(words, tiles) {
 }
 
 /**
- * Decode cluster records (cluster order, glsl/records.glsl layout) into counts and index lists.
+ * Decode cluster records (cluster order, glsl/records.glsl layout) into counts and light index lists
+ * (the entries' depth steps left out: they only let a fragment skip a light).
  * Slots a tile does not use (j >= n: depth-aware culling) hold no cluster and read 0.
  * @param {Uint32Array} words @param {number} clusters @param {number} recordLayers @param {number} capacity
  * @param {{tiles: number, n: (t: number) => number}} [used] clusters each tile uses (default: all)

@@ -8,20 +8,14 @@
 //   tile size starts at about 1/30 of the viewport's geometric mean size, then halves where the
 //             clusters hold many lights and doubles where they hold few, within [4, 64] px.
 
-import { INDICES_PER_TEXEL, RECORD_HEADER_UINTS } from '../passes/layout.js';
+import { MAX_PASS_LAYERS, layerCapacity } from '../passes/layout.js';
 
 /** The smallest automatic capacity: one compaction pass of 8 layers. */
-export const MIN_AUTO_CAPACITY = 8 * INDICES_PER_TEXEL - 2 * RECORD_HEADER_UINTS;
+export const MIN_AUTO_CAPACITY = layerCapacity(MAX_PASS_LAYERS * 4 - 3);
 /** Mean lights per non-empty cluster the tile size aims between. */
 const LIGHTS_PER_CLUSTER = [4, 32];
 /** Observations in a row that must agree before the grid coarsens (growing is immediate). */
 const PATIENCE = 8;
-
-/** Capacity of whole record layers holding at least n indices. @param {number} n */
-export function layerCapacity(n) {
-  const layers = Math.ceil((2 * RECORD_HEADER_UINTS + n) / INDICES_PER_TEXEL);
-  return layers * INDICES_PER_TEXEL - 2 * RECORD_HEADER_UINTS;
-}
 
 /** The tile size an automatic grid starts with for a viewport. @param {number} w @param {number} h */
 export function startTileSize(w, h) {

@@ -4,9 +4,10 @@
 // chunk). When a cluster overflows its record, the CPU also builds the tile and slice masks the
 // shader's fallback walks, so no light is dropped here either.
 
-import { convertRecords, writeRecordIndex } from '../passes/layout.js';
+import { convertRecords, depthSteps, writeRecordEntry } from '../passes/layout.js';
 import { lightBounds, sphereMeetsCone, tileCone } from './reference/bounds.js';
 import { referenceCull } from './reference/culler.js';
+import { clusterSlices, plainTile } from './reference/grid.js';
 
 /**
  * Records in cluster order (recordLayers * 4 uints each, glsl/records.glsl).
@@ -17,11 +18,16 @@ export function cpuRecords(g, layout, lights, capacity) {
   const stride = layout.recordLayers * 4;
   const records = new Uint32Array(layout.clusters * stride);
   const { lists } = referenceCull(g, lights);
+  const tile = plainTile(g), f32 = new Float32Array(records.buffer);
   let overflowed = 0;
   lists.forEach((list, c) => {
-    const o = c * stride;
+    const o = c * stride, { d0, d1 } = clusterSlices(g, tile, Math.floor(c / (g.tilesX * g.tilesY)));
     records[o] = list.length;
-    for (let k = 0; k < Math.min(capacity, list.length); k++) writeRecordIndex(records, o, k, list[k]);
+    f32[o + 1] = d0; f32[o + 2] = d1 < Infinity ? d1 : -1; // the header: the depths the entries' steps divide
+    for (let k = 0; k < Math.min(capacity, list.length); k++) {
+      const l = lights[list[k]], [lo, hi] = depthSteps(-l.cz - l.r * (1 + 2 ** -10), -l.cz + l.r * (1 + 2 ** -10), f32[o + 1], d1);
+      writeRecordEntry(records, o, k, list[k], lo, hi);
+    }
     if (list.length > capacity) overflowed++;
   });
   return { records, overflowed };

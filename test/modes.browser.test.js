@@ -70,7 +70,8 @@ describe('gpuTimers', () => {
       expect(typeof t[k]).toBe('number');
       expect(t[k]).toBeGreaterThanOrEqual(0);
     }
-    expect(t.total).toBeCloseTo(t.upload + t.lightBounds + t.lightRaster + t.sliceLevels + t.occupancy + t.compact, 6);
+    const parts = Object.entries(t).filter(([k]) => k !== 'frame' && k !== 'total');
+    expect(t.total).toBeCloseTo(parts.reduce((s, [, v]) => s + v, 0), 6);
     expect(gl.getError()).toBe(gl.NO_ERROR);
     cl.dispose();
   });
