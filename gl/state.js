@@ -22,7 +22,7 @@ const COSTLY = ['BLEND_SRC_RGB', 'BLEND_DST_RGB', 'BLEND_SRC_ALPHA', 'BLEND_DST_
 const PIXEL_STORE = ['UNPACK_ALIGNMENT', 'UNPACK_SKIP_ROWS', 'UNPACK_SKIP_PIXELS', 'UNPACK_FLIP_Y_WEBGL', 'UNPACK_PREMULTIPLY_ALPHA_WEBGL'];
 
 /** Number of texture units the passes use (0 .. UNITS-1). */
-export const UNITS = 8;
+export const UNITS = 10;
 
 /**
  * @typedef {object} Snapshot

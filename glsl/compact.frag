@@ -5,7 +5,9 @@
 // each light with the depth steps of the cluster its sphere touches: this pass's
 // CL_PASS_LAYERS layers of it, uints [4 CL_PASS_LAYERS clPass, ...). Pass 0 writes the header
 // too; a later pass starts only for clusters whose count (clCounts0, the count layer
-// copied after pass 0) reaches its part, and stops when its part is full. Ascending order is what
+// copied after pass 0) reaches its part, resumes the walk after the last light the pass before
+// wrote (clResume, that pass's last layer, copied), and stops when its part is full: every
+// candidate is tested once however many passes the record takes. Ascending order is what
 // makes the clustered image equal the brute-force loop (same additions in the same order).
 #include "common"
 #include "grid"
@@ -17,6 +19,7 @@
 
 uniform int clPass;
 uniform highp usampler2D clCounts0;
+uniform highp usampler2D clResume;
 
 flat in ivec2 vTile;
 flat in int vTileIndex;
@@ -43,6 +46,8 @@ void main() {
   // A later pass has nothing to do where the count does not reach its part. (Not a discard: a
   // discarded lane still runs the loops below in SwiftShader; a loop bound of 0 does not.)
   bool todo = clPass == 0 || int(texelFetch(clCounts0, ivec2(gl_FragCoord.xy), 0).x) > kLo;
+  // the last light the pass before wrote (the last entry of its last layer); -1 in pass 0
+  int last = clPass == 0 || !todo ? -1 : clEntryLight(texelFetch(clResume, ivec2(gl_FragCoord.xy), 0).w);
   ClTile ti = clTileOf(vTile);
   if (j >= ti.n) { CL_RECORD_ZERO return; } // the second row of an odd last column: no cluster
   vec4 cs = clClusterSlices(ti, j);
@@ -50,17 +55,18 @@ void main() {
   vec4 slopes = clTileSlopes(vTile);
   uvec4 rec[CL_PASS_LAYERS];
   for (int k = 0; k < CL_PASS_LAYERS; k++) rec[k] = uvec4(0u);
-  int count = 0;
+  int count = clPass == 0 ? 0 : kLo;
   // The mask walk (occupied words, tile AND slice bits, ascending). Written out three times on
   // purpose, here and twice in clustered.glsl (clNext, clShade): GLSL has no callbacks, and a
   // cursor passed inout costs more than the work in SwiftShader. A change to one is a change to all.
   int groups = todo ? clCounts.z : 0;
-  for (int g = 0; g < groups && (clPass == 0 || count < kHi); g++) {
+  for (int g = (last + 1) / (32 * CL_BITS_PER_TEXEL); g < groups && (clPass == 0 || count < kHi); g++) {
     uint words = clGroupWords(vTile, m, run, g);
     while (words != 0u) {
       uint wb = clLowestBit(words);
       words ^= wb;
       int w = 32 * g + clBitIndex(wb);
+      if ((w + 1) * CL_BITS_PER_TEXEL <= last + 1) continue; // walked by the passes before
       uvec4 bits = clTileWord(vTile, w) & clSliceWord(m, run, w);
       for (int ch = 0; ch < 4; ch++) {
         uint b = bits[ch];
@@ -68,6 +74,7 @@ void main() {
           uint lb = clLowestBit(b);
           b ^= lb;
           int i = w * CL_BITS_PER_TEXEL + ch * CL_BITS + clBitIndex(lb);
+          if (i <= last) continue;
           uvec2 steps;
           if (clCandidate(i, slopes, cs.zw, steps)) {
             if (count >= kLo && count < kHi) {

@@ -2,9 +2,9 @@
 // per tile over its clusters' record slots), written straight into the records: an RGBA32UI
 // array texture, one layer per render target (glsl/records.glsl). Each fragment ANDs its tile
 // and slice masks, walks the set bits in ascending order, keeps the lights whose sphere (and
-// cone) meet the cluster's box and writes {count, 16-bit indices}. A record of more layers than
-// one pass can write takes more passes; after the first, a copy of the count layer lets each
-// later pass start only where the cluster has indices left for it.
+// cone) meet the cluster's box and writes {count, depths, entries}. A record of more layers than
+// one pass can write takes more passes; a later pass reads copies of the count layer (where the
+// cluster has entries left for it) and of the last layer of the pass before (where to resume).
 
 import { buildProgram } from '../gl/program.js';
 import { storageTexture } from '../gl/textures.js';
@@ -12,7 +12,7 @@ import { bindTextures } from '../gl/textures.js';
 import { applyFrame, frameLocations } from './frame.js';
 import { MAX_PASS_LAYERS } from './layout.js';
 
-const TEXTURES = ['clTileMask', 'clSliceMask', 'clSliceLevels', 'clTileOcc', 'clSliceOcc', 'clBounds', 'clTiles', 'clCounts0'];
+const TEXTURES = ['clTileMask', 'clSliceMask', 'clSliceLevels', 'clTileOcc', 'clSliceOcc', 'clBounds', 'clTiles', 'clCounts0', 'clResume'];
 
 /**
  * @param {WebGL2RenderingContext} gl @param {import('./frame.js').PassContext} ctx
@@ -45,14 +45,34 @@ export function createCompactPass(gl, ctx) {
   const vao = tracker.vertexArray();
   /** @type {WebGLTexture | null} */ let records = null;
   /** @type {{fb: WebGLFramebuffer, layers: number}[]} */ let passes = [];
-  /** @type {{tex: WebGLTexture, read: WebGLFramebuffer, draw: WebGLFramebuffer} | null} */ let counts = null;
+  // Later passes read two copies: the count layer, and the last layer of the pass before (where to resume).
+  /** @type {{tex: WebGLTexture, draw: WebGLFramebuffer, resume: WebGLTexture, resumeDraw: WebGLFramebuffer, read: WebGLFramebuffer[]} | null} */ let copies = null;
   /** @type {import('./layout.js').Layout | null} */ let layout = null;
 
   function release() {
     for (const p of passes) tracker.release(p.fb);
-    if (counts) for (const o of [counts.read, counts.draw, counts.tex]) tracker.release(o);
+    if (copies) for (const o of [...copies.read, copies.draw, copies.tex, copies.resumeDraw, copies.resume]) tracker.release(o);
     tracker.release(records);
-    passes = []; counts = null; records = null;
+    passes = []; copies = null; records = null;
+  }
+
+  /** A framebuffer reading layer k of the records. @param {number} k */
+  function layerReader(k) {
+    const fb = tracker.framebuffer();
+    gl.bindFramebuffer(gl.FRAMEBUFFER, fb);
+    gl.framebufferTextureLayer(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, records, 0, k);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    return fb;
+  }
+
+  /** A texture of the records' size and a framebuffer drawing into it. */
+  function copyTarget() {
+    const tex = storageTexture(gl, tracker, gl.RGBA32UI, /** @type {any} */ (layout).recordWidth, /** @type {any} */ (layout).recordHeight);
+    const draw = tracker.framebuffer();
+    gl.bindFramebuffer(gl.FRAMEBUFFER, draw);
+    gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, tex, 0);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    return { tex, draw };
   }
 
   /**
@@ -85,14 +105,10 @@ export function createCompactPass(gl, ctx) {
         passes.push({ fb: layersTarget(first, Math.min(l.passLayers, l.recordLayers - first), l.passLayers), layers: l.passLayers });
       }
       if (passes.length > 1) {
-        const tex = storageTexture(gl, tracker, gl.RGBA32UI, l.recordWidth, l.recordHeight);
-        const read = tracker.framebuffer(), draw = tracker.framebuffer();
-        gl.bindFramebuffer(gl.FRAMEBUFFER, read);
-        gl.framebufferTextureLayer(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, records, 0, 0);
-        gl.bindFramebuffer(gl.FRAMEBUFFER, draw);
-        gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, tex, 0);
-        gl.bindFramebuffer(gl.FRAMEBUFFER, null);
-        counts = { tex, read, draw };
+        const count = copyTarget(), resume = copyTarget();
+        // read[0]: the count layer; read[p]: the last layer of pass p - 1
+        const read = [layerReader(0), ...passes.slice(1).map((_, p) => layerReader((p + 1) * l.passLayers - 1))];
+        copies = { tex: count.tex, draw: count.draw, resume: resume.tex, resumeDraw: resume.draw, read };
       }
     },
     /**
@@ -104,7 +120,19 @@ export function createCompactPass(gl, ctx) {
       const l = /** @type {import('./layout.js').Layout} */ (layout);
       gl.bindVertexArray(vao);
       gl.viewport(0, 0, l.recordWidth, l.recordHeight);
+      /** @param {WebGLFramebuffer} from @param {WebGLFramebuffer} to */
+      const copy = (from, to) => {
+        gl.bindFramebuffer(gl.READ_FRAMEBUFFER, from);
+        gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, to);
+        gl.blitFramebuffer(0, 0, l.recordWidth, l.recordHeight, 0, 0, l.recordWidth, l.recordHeight, gl.COLOR_BUFFER_BIT, gl.NEAREST);
+        gl.bindFramebuffer(gl.READ_FRAMEBUFFER, null);
+      };
       passes.forEach((pass, p) => {
+        // Copies the pass reads (a texture cannot be read and written at once).
+        if (p > 0 && copies) {
+          if (p === 1) copy(copies.read[0], copies.draw);
+          copy(copies.read[p], copies.resumeDraw);
+        }
         gl.bindFramebuffer(gl.FRAMEBUFFER, pass.fb);
         // Tiles without a light draw no quad: their clusters' counts must read 0.
         if (p === 0) gl.clearBufferuiv(gl.COLOR, 0, [0, 0, 0, 0]);
@@ -112,17 +140,10 @@ export function createCompactPass(gl, ctx) {
         gl.useProgram(program);
         applyFrame(gl, locs, u);
         bindTextures(gl, [[locs.clTileMask, t.tileMask], [locs.clSliceMask, t.sliceMask], [locs.clSliceLevels, t.sliceLevels], [locs.clTileOcc, t.tileOcc], [locs.clSliceOcc, t.sliceOcc],
-          [locs.clBounds, t.bounds], [locs.clTiles, t.tiles], [locs.clCounts0, p > 0 && counts ? counts.tex : null]]);
+          [locs.clBounds, t.bounds], [locs.clTiles, t.tiles], [locs.clCounts0, copies ? copies.tex : null], [locs.clResume, copies ? copies.resume : null]]);
         gl.uniform2f(locs.clTarget, l.recordWidth, l.recordHeight);
         gl.uniform1i(locs.clPass, p);
         gl.drawArrays(gl.TRIANGLES, 0, 6 * l.tiles);
-        if (p === 0 && counts) {
-          // The count layer, copied for the later passes (a texture cannot be read and written at once).
-          gl.bindFramebuffer(gl.READ_FRAMEBUFFER, counts.read);
-          gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, counts.draw);
-          gl.blitFramebuffer(0, 0, l.recordWidth, l.recordHeight, 0, 0, l.recordWidth, l.recordHeight, gl.COLOR_BUFFER_BIT, gl.NEAREST);
-          gl.bindFramebuffer(gl.READ_FRAMEBUFFER, null);
-        }
       });
       gl.bindFramebuffer(gl.FRAMEBUFFER, null);
       gl.bindVertexArray(null);

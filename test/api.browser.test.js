@@ -31,7 +31,7 @@ function plazaSetup(n, options = {}, counted = false) {
 const countedSetup = (n, options = {}) => plazaSetup(n, options, true);
 
 /** A grid that does not adapt: no statistics are reduced and read back. */
-const FIXED = { tileSize: 16, maxLightsPerCluster: 126 };
+const FIXED = { tileSize: 16, maxLightsPerCluster: 29 };
 
 const SYNC_CALLS = ['readPixels', 'getBufferSubData', 'finish', 'clientWaitSync', 'getSyncParameter', 'getQueryParameter',
   'getError', 'getShaderParameter', 'checkFramebufferStatus', 'fenceSync', 'getShaderInfoLog', 'getProgramInfoLog'];
@@ -99,7 +99,7 @@ describe('update()', () => {
       cl.update(CAM2); // the camera moved: every pass runs, no light is uploaded
       counts[n] = w.total();
       expect(w.calls.get('texSubImage2D') || 0).toBe(1); // the GPU-side copy of the bounds, no light upload
-      expect(w.calls.get('drawArrays')).toBe(8); // bounds, 2 rasters, slice levels, 2 occupancy, 2 compaction passes (126 indices)
+      expect(w.calls.get('drawArrays')).toBe(7); // bounds, 2 rasters, slice levels, 2 occupancy, 1 compaction pass (29 entries)
       // Changing 3 lights in one row uploads one span; in two rows, two.
       cl.setLight(5, { position: [1, 1, 1], range: 2 });
       cl.setLight(9, { position: [1, 1, 1], range: 2 });
