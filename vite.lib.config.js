@@ -9,7 +9,7 @@ export default defineConfig({
     emptyOutDir: true,
     sourcemap: true,
     minify: false,
-    lib: { entry: { 'webgl-clustered-lights': 'src/index.js', reference: 'src/reference/index.js' }, formats: ['es'], fileName: (_format, name) => `${name}.js` },
-    rollupOptions: { external: ['gl-matrix', 'twgl.js'], output: { chunkFileNames: 'shared/[name].js' } },
+    lib: { entry: { 'webgl-clustered-lights': 'src/index.js', reference: 'src/reference/index.js', three: 'src/three/index.js' }, formats: ['es'], fileName: (_format, name) => `${name}.js` },
+    rollupOptions: { external: ['gl-matrix', 'twgl.js', 'three'], output: { chunkFileNames: 'shared/[name].js' } },
   },
 });

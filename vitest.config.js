@@ -17,6 +17,7 @@ const dist = (/** @type {string} */ f) => fileURLToPath(new URL(`./dist/${f}`, i
 const published = { alias: [
   { find: /^webgl-clustered-lights$/, replacement: dist('webgl-clustered-lights.js') },
   { find: /^webgl-clustered-lights\/reference$/, replacement: dist('reference.js') },
+  { find: /^webgl-clustered-lights\/three$/, replacement: dist('three.js') },
 ] };
 
 export default defineConfig({
