@@ -15,9 +15,10 @@ import * as THREE from 'three';
 import { afterEach, beforeEach, describe, expect, it } from 'vitest';
 import { LIGHT_TEXELS, LIGHTS_PER_ROW, packLights } from 'webgl-clustered-lights';
 import { ClusteredLights } from 'webgl-clustered-lights/three';
-import { makeRenderer, plazaScene, readCanvas, yardLights, yardScene } from './helpers/threeScene.js';
+import { freeRenderers, makeRenderer, plazaScene, readCanvas, yardLights, yardScene } from './helpers/threeScene.js';
 
 const W = 128, H = 72;
+afterEach(() => freeRenderers());
 const TOLERANCE = { threshold: 0.1, maxFraction: 0.002 }; // the cross-engine suite's (test/engines/checks.mjs)
 
 /** Pixels over pixelmatch's threshold, and the largest channel difference. @param {Uint8Array} a @param {Uint8Array} b */

@@ -9,6 +9,13 @@ import * as THREE from 'three';
 import { hue, plazaBoxes, plazaLights } from '../../scenes/plaza.js';
 import { mulberry32 } from '../../scenes/random.js';
 
+/** @type {THREE.WebGLRenderer[]} */ const made = [];
+
+/** Dispose of every renderer made so far and lose its context (browsers cap live WebGL contexts). */
+export function freeRenderers() {
+  for (const r of made.splice(0)) { r.dispose(); r.forceContextLoss(); }
+}
+
 /**
  * A WebGLRenderer on its own canvas of w x h drawing-buffer pixels (pixel ratio 1), ACES tone
  * mapping and sRGB output (three.js's default output colour space), PCF shadows.
@@ -24,6 +31,7 @@ export function makeRenderer(w, h, o = {}) {
   renderer.toneMappingExposure = 1.2;
   renderer.shadowMap.enabled = true;
   renderer.setClearColor(0x000000, 1);
+  made.push(renderer);
   /** @type {string[]} */ const shaderErrors = [];
   renderer.debug.onShaderError = (/** @type {any} */ gl, /** @type {any} */ program, /** @type {any} */ vs, /** @type {any} */ fs) => {
     shaderErrors.push(`${gl.getProgramInfoLog(program)}\n${gl.getShaderInfoLog(fs)}`.slice(0, 2000));
@@ -31,13 +39,17 @@ export function makeRenderer(w, h, o = {}) {
   return { renderer, canvas, gl: /** @type {WebGL2RenderingContext} */ (renderer.getContext()), shaderErrors };
 }
 
-/** The canvas's pixels after the last render, bottom row first, RGBA8. @param {THREE.WebGLRenderer} renderer */
+/**
+ * The canvas's pixels after the last render, bottom row first, RGBA8. The framebuffer is bound
+ * through three.js's state, and nothing else is touched: its cache stays exactly as render()
+ * left it (the state tests depend on that).
+ * @param {THREE.WebGLRenderer} renderer
+ */
 export function readCanvas(renderer) {
   const gl = renderer.getContext();
   const px = new Uint8Array(gl.drawingBufferWidth * gl.drawingBufferHeight * 4);
-  gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+  renderer.state.bindFramebuffer(gl.FRAMEBUFFER, null);
   gl.readPixels(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight, gl.RGBA, gl.UNSIGNED_BYTE, px);
-  renderer.resetState(); // the binding above went behind three.js's back
   return px;
 }
 
