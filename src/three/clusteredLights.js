@@ -20,6 +20,10 @@ import { createPatcher } from './materials.js';
 import { THREE_UNIFORMS } from './shader.js';
 import { toLightSpecs } from './threeLights.js';
 
+/** The module's object (README "API"). @typedef {ReturnType<typeof createClusteredLighting>} ClusteredLighting */
+/** A light record (README "API"). @typedef {import('../lights.js').LightSpec} LightSpec */
+/** What setLights() takes: a light record or a three.js PointLight / SpotLight. @typedef {LightSpec | import('three').PointLight | import('three').SpotLight} AnyLight */
+
 /** The three.js release whose templates the adapter patches (package.json peerDependencies). */
 export const THREE_REVISION = '187';
 
@@ -53,7 +57,7 @@ const DECIDED = {
 export class ClusteredLights {
   /** @type {import('three').WebGLRenderer} */ #renderer;
   /** @type {WebGL2RenderingContext} */ #gl;
-  /** @type {ReturnType<typeof createClusteredLighting>} */ #cl = /** @type {any} */ (null);
+  /** @type {ClusteredLighting} */ #cl = /** @type {any} */ (null);
   /** @type {Record<string, {value: any}>} */ #uniforms = {};
   /** @type {Set<string>} */ #textureNames;
   /** @type {ReturnType<typeof createPatcher>} */ #patcher;
@@ -82,13 +86,13 @@ export class ClusteredLights {
     this.#renderer = renderer;
     this.#gl = /** @type {WebGL2RenderingContext} */ (renderer.getContext());
     const core = Object.fromEntries(CORE_KEYS.map((k) => [k, o[k]]));
-    /** @type {ReturnType<typeof createClusteredLighting> | undefined} */ let cl;
+    /** @type {ClusteredLighting | undefined} */ let cl;
     const vp = renderer.getCurrentViewport(this.#viewport);
     this.#handBack(() => {
       cl = createClusteredLighting(this.#gl, { ...core, preserveState: this.#state === 'restore' ? 'all' : 'bindings' });
       cl.resize(Math.max(1, vp.z), Math.max(1, vp.w)); // the grid's textures exist from here on (uniforms)
     });
-    this.#cl = /** @type {ReturnType<typeof createClusteredLighting>} */ (cl);
+    this.#cl = /** @type {ClusteredLighting} */ (cl);
     this.#textureNames = new Set(this.#cl.textureUniforms);
     this.#uniforms[THREE_UNIFORMS.lightsToView] = { value: new Float32Array(16) };
     this.#uniforms[THREE_UNIFORMS.viewToLights] = { value: new Float32Array(16) };
@@ -164,7 +168,7 @@ export class ClusteredLights {
    * record (README "API") or a three.js PointLight / SpotLight, converted once (its world
    * position, direction, colour, intensity, distance, angle and penumbra at this call). All are
    * checked before any is written.
-   * @param {ReadonlyArray<import('../lights.js').LightSpec | import('three').PointLight | import('three').SpotLight>} lights
+   * @param {ReadonlyArray<AnyLight>} lights
    * @param {number} [start]
    */
   setLights(lights, start = 0) { this.#alive(); this.#cl.setLights(toLightSpecs(lights, start), start); }
@@ -172,11 +176,11 @@ export class ClusteredLights {
   /**
    * Set light i (a record or a three.js PointLight / SpotLight, converted now). Only changed
    * lights are uploaded at the next update().
-   * @param {number} i @param {import('../lights.js').LightSpec | import('three').PointLight | import('three').SpotLight} light
+   * @param {number} i @param {AnyLight} light
    */
   setLight(i, light) { this.#alive(); this.#cl.setLight(i, toLightSpecs([light], i)[0]); }
 
-  /** @param {number} i @returns {import('../lights.js').LightSpec | null} */
+  /** @param {number} i @returns {LightSpec | null} */
   getLight(i) { return this.#cl.getLight(i); }
 
   /** Lights shaded: 0 .. lightCount - 1. */
@@ -281,14 +285,15 @@ export class ClusteredLights {
   /** Async debug readback of the lists (README "API", readClusters); never stalls. */
   readClusters() {
     this.#alive();
-    /** @type {ReturnType<ReturnType<typeof createClusteredLighting>['readClusters']> | undefined} */ let p;
+    /** @type {ReturnType<ClusteredLighting['readClusters']> | undefined} */ let p;
     this.#handBack(() => { p = this.#cl.readClusters(); });
-    return /** @type {ReturnType<ReturnType<typeof createClusteredLighting>['readClusters']>} */ (p);
+    return /** @type {ReturnType<ClusteredLighting['readClusters']>} */ (p);
   }
 
   /**
    * The module's object (README "API") for what the adapter does not wrap. GL calls made through
    * it bypass the adapter: call renderer.resetState() after them.
+   * @returns {ClusteredLighting}
    */
   get core() { return this.#cl; }
 
