@@ -6,6 +6,8 @@
 //   4. overflow exercised where the scene asks for it, absent elsewhere
 //   5. no NaN/Inf pixel (float render target), unless a known library issue says otherwise
 //   6. golden PNG within TOLERANCE; per-engine golden where one exists
+//   7. three.js scenes (page/three.js): the adapter's image against three.js's own forward
+//      image of the same lights, within TOLERANCE (issue 14), and no shader error
 // Failures write actual/expected/diff PNGs to a folder that the error message names.
 import fs from 'node:fs';
 import path from 'node:path';
@@ -70,6 +72,17 @@ export function checkScene(engine, r, o = {}) {
       `(allowed: <= 1/255 on >= 99.99 % identical). Images: ${where}/ (actual = clustered, expected = brute force)`);
   }
   if (vs.litFraction < 0.05) problems.push(`only ${(100 * vs.litFraction).toFixed(1)} % of the pixels are lit: the scene tests nothing`);
+  if (r.forward) {
+    const forward = fromReadback(r.forward, r.width, r.height);
+    const d = goldenDiff(clustered, forward, { threshold: TOLERANCE.threshold, maxPixels: Math.floor(TOLERANCE.maxFraction * r.width * r.height) });
+    facts.vsThreeForward = { mismatched: d.mismatched, maxDiff: d.maxDiff };
+    if (!d.ok) {
+      const where = writeArtifacts(path.join(fail, 'adapter-vs-three-forward'), clustered, forward, d.diff);
+      problems.push(`adapter != three.js forward: ${d.mismatched} pixels over pixelmatch ${TOLERANCE.threshold} (allowed ${100 * TOLERANCE.maxFraction} %), ` +
+        `max channel difference ${d.maxDiff}. Images: ${where}/ (actual = adapter, expected = three.js forward)`);
+    }
+    if (r.shaderErrors?.length) problems.push(`three.js shader errors: ${r.shaderErrors.join('\n')}`);
+  }
 
   const l = r.lists;
   if (l.falseNegatives || l.unordered || l.examples.length) {

@@ -22,6 +22,9 @@ const REQUIRED = process.env.CL_REQUIRE_ENGINES === '1';
 const UPDATE = process.env.CL_UPDATE_GOLDENS === '1';
 const FACTS = path.join(RESULTS, 'facts.json');
 const ONLY = (process.env.CL_ENGINES || '').split(',').filter(Boolean); // e.g. CL_ENGINES=webkit while debugging
+// e.g. CL_SCENES=three-forward-float npm run goldens: write the golden of a new scene only
+const ONLY_SCENES = (process.env.CL_SCENES || '').split(',').filter(Boolean);
+const NAMES = SCENES.map((s) => s.name).filter((n) => !ONLY_SCENES.length || ONLY_SCENES.includes(n));
 
 /** @type {{url: string, close: () => Promise<void>} | undefined} */ let server;
 const facts = { generated: new Date().toISOString(), tolerance: TOLERANCE, update: UPDATE, knownIssues: KNOWN_ISSUES, engines: /** @type {Record<string, any>} */ ({}) };
@@ -42,7 +45,7 @@ for (const engine of ENGINES.filter((e) => !ONLY.length || ONLY.includes(e.name)
     console.warn(skipLine(engine));
     facts.engines[engine.name] = { title: engine.title, skipped: true, missing, install: engine.install };
     if (REQUIRED) test(`${engine.title} is installed (CL_REQUIRE_ENGINES=1)`, () => { throw new Error(skipLine(engine)); });
-    else describe.skip(`${engine.title}: NOT INSTALLED, skipped (${engine.install})`, () => { test.each(SCENES.map((s) => s.name))('%s', () => {}); });
+    else describe.skip(`${engine.title}: NOT INSTALLED, skipped (${engine.install})`, () => { test.each(NAMES)('%s', () => {}); });
     continue;
   }
 
@@ -69,7 +72,7 @@ for (const engine of ENGINES.filter((e) => !ONLY.length || ONLY.includes(e.name)
       const ref = fps.reduce((a, s) => a + s.refPairs, 0), extra = fps.reduce((a, s) => a + s.extraPairs, 0);
       f.lists = { refPairs: ref, extraPairs: extra, falsePositiveRatio: ref ? (ref + extra) / ref : 1, falseNegatives: fps.reduce((a, s) => a + s.falseNegatives, 0) };
       saveFacts();
-      console.log(`[engines] ${engine.title} ${f.version ?? version}: ${f.passed}/${SCENES.length} scenes pass` +
+      console.log(`[engines] ${engine.title} ${f.version ?? version}: ${f.passed}/${NAMES.length} scenes pass` +
         `${f.failed ? `, ${f.failed} FAIL` : ''}; renderer ${f.info?.UNMASKED_RENDERER_WEBGL}; auto mask format ${f.info?.auto?.maskFormat}; ` +
         `lists: ${f.lists.falseNegatives} false negatives, false-positive ratio ${f.lists.falsePositiveRatio.toFixed(5)} ` +
         `(${extra} extra of ${ref} pairs); ${(f.totalMs / 1000).toFixed(1)} s`);
@@ -83,7 +86,7 @@ for (const engine of ENGINES.filter((e) => !ONLY.length || ONLY.includes(e.name)
       expect(info.glError).toBe(0);
     });
 
-    test.each(SCENES.map((s) => s.name))('%s', async (name) => {
+    test.each(NAMES)('%s', async (name) => {
       const s0 = performance.now();
       const r = await /** @type {any} */ (session).call('scene', name);
       const ms = Math.round(performance.now() - s0);

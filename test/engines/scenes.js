@@ -28,7 +28,10 @@ import { randomScene } from '../helpers/scenes.js';
  * @property {number} [exposure]
  * @property {boolean} [expectOverflow] the scene must overflow at least one cluster record
  *
- * @typedef {{name: string, about: string, build: () => SceneSpec}} Scene
+ * @typedef {{name: string, about: string, build?: () => SceneSpec,
+ *            three?: {width: number, height: number, options: Record<string, any>}}} Scene
+ *   build: a scene of the library's own renderer (page/main.js); three: a three.js scene through the
+ *   adapter, webgl-clustered-lights/three (page/three.js), also checked against three.js's forward image
  */
 
 /** A room around `c`: floor, four inward-facing walls and a few boxes. */
@@ -186,5 +189,9 @@ export const SCENES = [
   {
     name: 'random-seed13-rgba8', about: 'seeded random scene (seed 13) in a room, RGBA8 masks, occupancy off',
     build: () => randomRoom(13, { maskFormat: 'rgba8', occupancy: false }),
+  },
+  {
+    name: 'three-forward-float', about: 'three.js r187: 16 point + 8 spot lights through the adapter, against three.js\'s own forward rendering',
+    three: { width: 128, height: 72, options: { maxLights: 64, tileSize: 16, slices: 16, maskFormat: 'float' } },
   },
 ];

@@ -9,6 +9,7 @@ import { compareLists, makeGrid, referenceCull, viewLights } from 'webgl-cluster
 import { createSceneRenderer } from '../../../scenes/renderer.js';
 import { camera } from '../../helpers/gpu.js';
 import { SCENES } from '../scenes.js';
+import { threeScene } from './three.js';
 
 /** @param {Uint8Array} u8 */
 function base64(u8) {
@@ -120,7 +121,8 @@ function info() {
 async function scene(name) {
   const def = SCENES.find((s) => s.name === name);
   if (!def) throw new Error(`unknown scene ${name}`);
-  const s = def.build();
+  if (def.three) return threeScene(/** @type {any} */ (def), base64);
+  const s = /** @type {() => import('../scenes.js').SceneSpec} */ (def.build)();
   const { gl, requested, own, lose } = context(s.width, s.height);
   try {
     const cl = createClusteredLighting(gl, { ...s.options, checkErrors: true });
