@@ -73,7 +73,7 @@ function gridOf(grid, scene, width) {
 /**
  * One group: the methods to interleave at one scene / light count / eps / resolution.
  * @param {{scene: string, lights: number, eps: number | null, width: number, height: number, tag: string}} g
- * @param {{grids?: string[], cpu?: boolean, brute?: boolean, engines?: string[], variants?: string[]}} m
+ * @param {{grids?: string[], cpu?: boolean, brute?: boolean, engines?: string[], variants?: string[], threeVariants?: string[]}} m
  */
 function group(g, m) {
   /** @type {any[]} */ const cases = [];
@@ -84,12 +84,19 @@ function group(g, m) {
   for (const e of m.engines || []) {
     const max = SKIP[/** @type {'three'} */ (e)];
     if (g.scene !== 'plaza') continue;
-    cases.push({ ...g, page: e, method: e, grid: null, skip: max !== undefined && g.lights > max ? `not run: three.js failed to link at ${max} lights (its uniforms hold every light)` : null });
+    // three.js + ours (the adapter) runs on ours' head grid, so the two rows differ by three.js only.
+    const grid = e === THREE_OURS ? gridOf('head', g.scene, g.width) : null;
+    cases.push({ ...g, page: e, method: e, grid, skip: max !== undefined && g.lights > max ? `not run: three.js failed to link at ${max} lights (its uniforms hold every light)` : null });
   }
+  for (const v of m.threeVariants || []) cases.push({ ...g, page: THREE_OURS, method: THREE_OURS, grid: gridOf('head', g.scene, g.width), variant: { name: v, ...THREE_VARIANTS[/** @type {keyof typeof THREE_VARIANTS} */ (v)] } });
   return { key: `${g.tag}/${g.scene}/${g.lights}/${g.eps ?? 'scene'}/${g.width}x${g.height}`, ...g, cases, noReference: /** @type {string | null} */ (null) };
 }
 
-const ENGINES = ['babylon', 'playcanvas', 'three'];
+/** The three.js adapter's method: three.js's renderer and material, the module's lists (bench/pages/threeOurs.js). */
+const THREE_OURS = 'three-ours';
+/** The adapter's two ways of keeping three.js's GL state cache true after update(), measured side by side. */
+const THREE_VARIANTS = { 'state restore': { state: 'restore' } };
+const ENGINES = ['babylon', 'playcanvas', 'three', THREE_OURS];
 const R = { width: 320, height: 180 };
 const halvings = (/** @type {number} */ k) => Array.from({ length: k }, (_, i) => 1 / 16 / 2 ** i);
 /**
@@ -124,12 +131,13 @@ function planFor(mode) {
     groups.push(group(t, { grids: ['head'], variants: [TUNED], cpu: true, brute: true, engines: ENGINES }));
     groups.push(group({ ...t, scene: 'indoor', eps: null }, { grids: ['head'] }));
     groups.push(group({ ...t, scene: 'street', tag: 'skip' }, { variants: SKIP_ITEMS }));
+    groups.push(group({ ...t, tag: 'three-state' }, { engines: [THREE_OURS], threeVariants: ['state restore'] }));
     return { mode, protocol: { warmup: 2, frames: 5, minFrames: 5, budgetMs: 300 }, groups, checkBuckets: true };
   }
   if (mode === 'quick') {
     // About 6 minutes on 2 cores; brute force at 4,096 lights is 5 frames of ~5.6 s.
     for (const n of [1024, 4096]) groups.push(group({ scene: 'plaza', lights: n, eps: 1 / 16, ...R, tag: 'lights' }, { grids: n === 4096 ? ['head', 'rgba8'] : ['head'], variants: [TUNED], cpu: true, brute: true, engines: ENGINES }));
-    groups.push(group({ scene: 'plaza', lights: 256, eps: 1 / 16, ...R, tag: 'lights' }, { engines: ['three'] }));
+    groups.push(group({ scene: 'plaza', lights: 256, eps: 1 / 16, ...R, tag: 'lights' }, { engines: ['three', THREE_OURS] }));
     groups.push(group({ scene: 'indoor', lights: 1024, eps: null, ...R, tag: 'lights' }, { cpu: true }));
     groups.push(group({ scene: 'plaza', lights: 1024, eps: 1 / 64, ...R, tag: 'eps' }, {}));
     groups.push(...skipGroups());
@@ -152,6 +160,8 @@ function planFor(mode) {
   // Cut-off sweep (1,024 plaza lights): range = sqrt(1 / eps); two grids, the CPU culler, brute force.
   for (const eps of halvings(5).slice(1)) groups.push(group({ scene: 'plaza', lights: 1024, eps, ...R, tag: 'eps' }, { grids: ['head', 't16s24'], cpu: true, brute: true }));
   groups.push(...skipGroups());
+  // The adapter's state hand-back: renderer.resetState() against the exact restore, every frame moving.
+  groups.push(group({ scene: 'plaza', lights: 4096, eps: 1 / 16, ...R, tag: 'three-state' }, { engines: [THREE_OURS], threeVariants: ['state restore'] }));
   groups.push(group({ scene: 'plaza', lights: 4096, eps: 1 / 16, ...R, tag: 'grid' }, { grids: ['t8', 't16', 't32', 's24', 's96', 'c32', 't16s24', 'lib'] }));
   // The headline light count at the canonical 1280x720 (no brute force: ~3 minutes a frame here).
   const hd = group({ scene: 'plaza', lights: 4096, eps: 1 / 16, width: 1280, height: 720, tag: 'hd' }, { variants: [TUNED], cpu: true, engines: ['babylon', 'playcanvas'] });

@@ -28,7 +28,7 @@ export function makeRecord(c, r, g) {
   else if (NOT_COMPARABLE[/** @type {'playcanvas'} */ (c.method)]) errorNote = NOT_COMPARABLE[/** @type {'playcanvas'} */ (c.method)];
   else if (r.error) error = { ...r.error, against: AGAINST };
   else errorNote = g.refNote || r.measureFailed || 'no reference image';
-  const engine = ['babylon', 'playcanvas', 'three'].includes(c.method);
+  const engine = ['babylon', 'playcanvas', 'three', 'three-ours'].includes(c.method);
   const cul = ok ? r.culling || null : null;
   return {
     id: c.id, group: c.groupKey, tag: c.tag, scene: c.scene, method: c.method, variant: c.variant || null, shaderVariant: ok ? r.shaderVariant ?? null : null, engine: engine ? ENGINE_VERSIONS[/** @type {'three'} */ (c.method)] : null,
@@ -50,7 +50,7 @@ export function makeRecord(c, r, g) {
 }
 
 /** Versions of the other engines (from their package.json at run time; filled by run.mjs). */
-export const ENGINE_VERSIONS = { babylon: '', playcanvas: '', three: '' };
+export const ENGINE_VERSIONS = { babylon: '', playcanvas: '', three: '', 'three-ours': '' };
 
 const NUM = (/** @type {any} */ v) => v === null || (typeof v === 'number' && Number.isFinite(v));
 

@@ -60,6 +60,7 @@ export function summarize(r) {
   const fn = withCulling.reduce((/** @type {number} */ s, /** @type {any} */ c) => s + c.culling.falseNegatives, 0);
   return {
     ratios,
+    three: threeRows(cases),
     skips: skipRows(cases),
     targets: {
       bruteForce20x: key ? { at: `${key.scene}, ${key.lights} lights, ${key.width}x${key.height}`, ratio: key.slowerBy['brute-force'] ?? null, met: key.slowerBy['brute-force'] != null ? key.slowerBy['brute-force'] >= 20 : null } : null,
@@ -69,6 +70,23 @@ export function summarize(r) {
     },
     epsSweep: { lights: sweep.length ? (key?.lights === 32 ? 32 : 1024) : null, points: sweep, pairs: growth('pairs'), evaluated: growth('evaluated'), reaching: growth('reaching'), predicted: 2 ** 1.5 },
   };
+}
+
+/**
+ * Issue 14's rows: per plaza light count, three.js + ours (the adapter) beside ours and three.js
+ * forward in the same group (frame and CPU ms per frame: the CPU column shows whether the adapter
+ * adds per-light work with unchanged lights), and the adapter's two state hand-backs.
+ * @param {any[]} cases
+ */
+function threeRows(cases) {
+  const at = (/** @type {any} */ g, /** @type {(c: any) => boolean} */ f) => cases.find((c) => c.group === g && f(c));
+  const groups = [...new Set(cases.filter((c) => c.method === 'three-ours').map((c) => c.group))];
+  return groups.map((g) => {
+    const adapter = at(g, (c) => c.method === 'three-ours' && !c.variant), restore = at(g, (c) => c.method === 'three-ours' && c.variant?.state === 'restore');
+    const ours = at(g, HEAD), forward = at(g, (c) => c.method === 'three');
+    const row = (/** @type {any} */ c) => (ok(c) ? { ms: c.msMedian, cpuMs: c.cpuMsPerFrame } : c ? { failed: c.failed || c.skip || 'no time' } : null);
+    return { group: g, tag: adapter?.tag, lights: adapter?.lights, width: adapter?.width, height: adapter?.height, adapter: row(adapter), ours: row(ours), threeForward: row(forward), stateRestore: row(restore), maxAbs: adapter?.error?.maxAbs ?? null };
+  });
 }
 
 /**
@@ -93,11 +111,12 @@ function skipRows(cases) {
 
 /** A case's name in tables and progress lines. @param {any} c */
 export function label(c) {
-  if (c.variant) return `gpu-clustered + ${c.variant.name}`;
+  if (c.variant) return `${c.method === 'three-ours' ? 'three.js + ours' : 'gpu-clustered'} + ${c.variant.name}`;
   if (c.method === 'gpu-clustered' || c.method === 'cpu-clustered') {
     const g = c.grid;
     return `${c.method} ${g.name} (${g.tileSize} px, ${g.slices} sl${g.sliceNear ? ` from ${g.sliceNear} m` : ''}, cap ${g.capacity}, ${g.maskFormatUsed || g.maskFormat})`;
   }
+  if (c.method === 'three-ours') return `three.js + ours (${c.engine?.split(' ')[1] ?? ''})`;
   return c.engine ? `${c.method} (${c.engine.split(' ').pop()})` : c.method;
 }
 
@@ -117,6 +136,13 @@ export function markdown(r) {
   L.push(`| CPU ms per frame flat in light count (ours, unchanged lights) | ${t.cpuFlat.perLights.map((/** @type {any} */ x) => `${x.lights}: ${f(x.cpuMsPerFrame)}`).join(', ')} ms; max/min ${f(t.cpuFlat.maxOverMin, 2)} | ${t.cpuFlat.maxOverMin == null ? '-' : t.cpuFlat.maxOverMin < 2 ? 'yes' : '**no**'} |`);
   L.push(`| zero false negatives | ${t.zeroFalseNegatives.falseNegatives} in ${t.zeroFalseNegatives.cases} cases | ${t.zeroFalseNegatives.met ? 'yes' : '**no**'} |`, '');
   L.push(...headline(r), '');
+  if (s.three?.length) {
+    const cell = (/** @type {any} */ x) => (!x ? '-' : x.failed ? String(x.failed).replace(/\|/g, '/').slice(0, 40) : `${ms(x.ms)} (CPU ${f(x.cpuMs, 2)} ms)`);
+    L.push('three.js + ours (webgl-clustered-lights/three on three.js\'s WebGLRenderer and MeshStandardMaterial) beside ours and three.js forward in the same page: median frame and, in brackets, CPU ms per frame (update() + render() issued, unchanged lights).', '');
+    L.push('| group | lights | size | three.js + ours | ours | three.js forward | three.js + ours, exact restore instead of resetState() |', '|---|---|---|---|---|---|---|');
+    for (const t of s.three) L.push(`| ${t.tag} | ${t.lights} | ${t.width}x${t.height} | ${cell(t.adapter)} | ${cell(t.ours)} | ${cell(t.threeForward)} | ${cell(t.stateRestore)} |`);
+    L.push('');
+  }
   const e = s.epsSweep;
   if (e.points.length) {
     L.push(`Cut-off sweep (plaza, ${e.lights} lights, range = sqrt(1/eps), ours): light-cluster pairs grow ${f(e.pairs.geometricMean, 2)}x per halving of eps (predicted ${f(e.predicted, 2)}x), lights evaluated per fragment ${f(e.evaluated.geometricMean, 2)}x, lights reaching a fragment ${f(e.reaching.geometricMean, 2)}x.`, '');
@@ -171,7 +197,7 @@ function headline(r) {
   const cs = r.cases.filter((/** @type {any} */ c) => c.scene === 'plaza' && c.tag === 'lights' && c.width === 320 && c.eps === 1 / 16);
   const counts = [...new Set(cs.map((/** @type {any} */ c) => c.lights))].sort((a, b) => a - b);
   if (!counts.length) return [];
-  const rowName = (/** @type {any} */ c) => (c.variant ? `gpu-clustered + ${c.variant.name}` : c.method === 'gpu-clustered' ? `${c.method} ${c.grid.name}` : c.method);
+  const rowName = (/** @type {any} */ c) => (c.variant ? label(c) : c.method === 'gpu-clustered' ? `${c.method} ${c.grid.name}` : c.method);
   const rows = [...new Map(cs.map((/** @type {any} */ c) => [rowName(c), c])).entries()];
   const ours = (/** @type {number} */ n) => cs.find((/** @type {any} */ c) => HEAD(c) && c.lights === n);
   const L = [`Plaza, 320x180, eps 1/16 (range 4 m): median ms per frame, and in brackets that time over ours (gpu-clustered ${cs.find(HEAD)?.grid ? `${cs.find(HEAD).grid.tileSize} px tiles, ${cs.find(HEAD).grid.slices} slices` : ''}) measured beside it.`, ''];

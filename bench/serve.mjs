@@ -57,6 +57,7 @@ export async function buildPages(o = {}) {
       alias: [
         { find: /^webgl-clustered-lights$/, replacement: path.join(lib, 'src/index.js') },
         { find: /^webgl-clustered-lights\/reference$/, replacement: path.join(lib, 'src/reference/index.js') },
+        { find: /^webgl-clustered-lights\/three$/, replacement: path.join(lib, 'src/three/index.js') },
       ],
     },
     build: {

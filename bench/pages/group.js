@@ -9,9 +9,10 @@ import { failure, interleave } from './loop.js';
 import { createOurs, renderReference } from './ours.js';
 import { createPlaycanvas } from './playcanvas.js';
 import { createThree } from './three.js';
+import { createThreeOurs } from './threeOurs.js';
 
 /** @type {Record<string, (cfg: any) => Promise<any>>} */
-const FACTORIES = { ours: createOurs, babylon: createBabylon, playcanvas: createPlaycanvas, three: createThree };
+const FACTORIES = { ours: createOurs, babylon: createBabylon, playcanvas: createPlaycanvas, three: createThree, 'three-ours': createThreeOurs };
 
 /**
  * @param {{reference: any | null, methods: any[], protocol: {warmup: number, frames: number, minFrames: number, budgetMs: number},

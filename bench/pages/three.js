@@ -8,9 +8,13 @@ import * as THREE from 'three';
 import { createEngine } from './engineCase.js';
 import { plazaBoxes } from './scene.js';
 
-/** @param {HTMLCanvasElement} canvas @param {any} def */
-async function setup(canvas, def) {
-  if (def.name !== 'plaza') throw new Error('the three.js page renders the plaza only');
+/**
+ * The plaza in three.js (docs/plaza.md): renderer, ground and boxes, camera; no lights. The
+ * "three.js + ours" page (threeOurs.js) builds the same.
+ * @param {HTMLCanvasElement} canvas @param {any} def
+ */
+export function plazaThree(canvas, def) {
+  if (def.name !== 'plaza') throw new Error('the three.js pages render the plaza only');
   const renderer = new THREE.WebGLRenderer({ canvas, antialias: false, alpha: false, stencil: false, preserveDrawingBuffer: false });
   renderer.setPixelRatio(1);
   renderer.setSize(canvas.width, canvas.height, false);
@@ -35,12 +39,18 @@ async function setup(canvas, def) {
     m.position.set(b.center[0], b.center[1], b.center[2]);
     scene.add(m);
   }
+  const moveCamera = (/** @type {number} */ dy) => { camera.position.y = c.eye[1] + dy; camera.lookAt(c.target[0], c.target[1], c.target[2]); };
+  return { renderer, scene, camera, shaderErrors, moveCamera, gl: /** @type {WebGL2RenderingContext} */ (renderer.getContext()) };
+}
+
+/** @param {HTMLCanvasElement} canvas @param {any} def */
+async function setup(canvas, def) {
+  const { renderer, scene, camera, shaderErrors, moveCamera, gl } = plazaThree(canvas, def);
   for (const l of def.lights) {
     const p = new THREE.PointLight(new THREE.Color().setRGB(l.color[0], l.color[1], l.color[2], THREE.LinearSRGBColorSpace), l.intensity, l.range, 2);
     p.position.set(l.position[0], l.position[1], l.position[2]);
     scene.add(p);
   }
-  const gl = /** @type {WebGL2RenderingContext} */ (renderer.getContext());
   return {
     gl,
     ready() {
@@ -49,7 +59,7 @@ async function setup(canvas, def) {
       if (shaderErrors.length) throw new Error(`program failed to link with ${def.lights.length} lights: ${shaderErrors[0]}`);
     },
     render: () => renderer.render(scene, camera),
-    moveCamera: (/** @type {number} */ dy) => { camera.position.y = c.eye[1] + dy; camera.lookAt(c.target[0], c.target[1], c.target[2]); },
+    moveCamera,
     lightsUsed: () => (shaderErrors.length ? 0 : def.lights.length),
     config: { renderer: 'WebGLRenderer', lights: 'PointLight (forward, all per pixel)', decay: 2 },
     dispose: () => { renderer.dispose(); renderer.forceContextLoss(); },
