@@ -141,6 +141,8 @@ function planFor(mode) {
     groups.push(group({ scene: 'indoor', lights: 1024, eps: null, ...R, tag: 'lights' }, { cpu: true }));
     groups.push(group({ scene: 'plaza', lights: 1024, eps: 1 / 64, ...R, tag: 'eps' }, {}));
     groups.push(...skipGroups());
+    // three.js + ours beside ours alone from 256 to 16,384 lights: does the adapter add CPU work per light?
+    for (const n of [256, 1024, 4096, 16384]) groups.push(group({ scene: 'plaza', lights: n, eps: 1 / 16, ...R, tag: 'three' }, { engines: [THREE_OURS] }));
     return { mode, groups, checkBuckets: false, protocol: { warmup: 3, frames: 30, minFrames: 5, budgetMs: 2500 } };
   }
   const counts = [256, 1024, 4096, 16384, 65536];

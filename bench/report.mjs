@@ -116,7 +116,7 @@ export function label(c) {
     const g = c.grid;
     return `${c.method} ${g.name} (${g.tileSize} px, ${g.slices} sl${g.sliceNear ? ` from ${g.sliceNear} m` : ''}, cap ${g.capacity}, ${g.maskFormatUsed || g.maskFormat})`;
   }
-  if (c.method === 'three-ours') return `three.js + ours (${c.engine?.split(' ')[1] ?? ''})`;
+  if (c.method === 'three-ours') return `three.js + ours${c.engine ? ` (three ${c.engine.split(' ')[1]})` : ''}`;
   return c.engine ? `${c.method} (${c.engine.split(' ').pop()})` : c.method;
 }
 
