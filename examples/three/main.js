@@ -124,7 +124,7 @@ renderer.setAnimationLoop((now) => {
   if (now - last > 500) {
     const g = clustered.info.grid, calls = renderer.info.render.calls;
     stats.textContent = `${N.toLocaleString()} moving lights (on the GPU), three.js r${THREE.REVISION}\n` +
-      `${((frames * 1000) / (now - last)).toFixed(0)} fps, CPU ${(cpu / frames).toFixed(2)} ms / frame (update + render)\n` +
+      `${((frames * 1000) / (now - last)).toFixed(1)} fps, CPU ${(cpu / frames).toFixed(2)} ms / frame (update + render)\n` +
       `${g ? `${g.tilesX} x ${g.tilesY} tiles x ${g.slices} slices` : ''}, ${clustered.maskFormat} masks, ${calls} draw calls, ${renderer.info.programs?.length} programs\n` +
       'drag to orbit, wheel to zoom; ?lights=N';
     frames = 0; cpu = 0; last = now;
