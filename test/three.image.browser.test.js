@@ -15,7 +15,7 @@ import * as THREE from 'three';
 import { afterEach, beforeEach, describe, expect, it } from 'vitest';
 import { LIGHT_TEXELS, LIGHTS_PER_ROW, packLights } from 'webgl-clustered-lights';
 import { ClusteredLights } from 'webgl-clustered-lights/three';
-import { freeRenderers, makeRenderer, plazaScene, readCanvas, yardLights, yardScene } from './helpers/threeScene.js';
+import { clusteredAndAll, freeRenderers, makeRenderer, plazaScene, readCanvas, yardLights, yardScene } from './helpers/threeScene.js';
 
 const W = 128, H = 72;
 afterEach(() => freeRenderers());
@@ -60,12 +60,7 @@ function forwardAndClustered(o = {}) {
   const clustered = new ClusteredLights(renderer, { maxLights: 64, tileSize: 16, slices: 16, checkErrors: true });
   clustered.setLights(lights);
   expect(clustered.patch(scene)).toBeGreaterThan(0);
-  clustered.update(camera);
-  renderer.render(scene, camera);
-  const ours = readCanvas(renderer);
-  clustered.setLoop('all');
-  renderer.render(scene, camera);
-  const brute = readCanvas(renderer);
+  const { ours, all: brute } = clusteredAndAll(renderer, clustered, scene, camera);
   expect(shaderErrors).toEqual([]);
   return { renderer, gl, clustered, forward, unlit, ours, brute };
 }
@@ -107,12 +102,7 @@ describe('beyond three.js\'s light limit: clustered equals the brute-force loop'
       const clustered = new ClusteredLights(renderer, { maxLights: n, tileSize: 16, slices: 24, checkErrors: true });
       clustered.setLights(lights);
       clustered.patch(scene);
-      clustered.update(camera);
-      renderer.render(scene, camera);
-      const ours = readCanvas(renderer);
-      clustered.setLoop('all');
-      renderer.render(scene, camera);
-      const brute = readCanvas(renderer);
+      const { ours, all: brute } = clusteredAndAll(renderer, clustered, scene, camera);
       const d = differ(ours, brute);
       let lit = 0;
       for (let p = 0; p < ours.length; p += 4) if (ours[p] + ours[p + 1] + ours[p + 2] > 0) lit++;

@@ -12,7 +12,7 @@
 import * as THREE from 'three';
 import { afterEach, describe, expect, it } from 'vitest';
 import { ClusteredLights, lightFromThree } from 'webgl-clustered-lights/three';
-import { freeRenderers, makeRenderer, readCanvas, yardLights, yardScene } from './helpers/threeScene.js';
+import { clusteredAndAll, freeRenderers, makeRenderer, readCanvas, yardLights, yardScene } from './helpers/threeScene.js';
 
 const W = 128, H = 72;
 afterEach(() => freeRenderers());
@@ -106,13 +106,7 @@ describe('resize and pixel ratio', () => {
       renderer.setSize(w, h, false);
       camera.aspect = w / h;
       camera.updateProjectionMatrix();
-      clustered.setLoop('clustered');
-      clustered.update(camera);
-      renderer.render(scene, camera);
-      const ours = readCanvas(renderer);
-      clustered.setLoop('all');
-      renderer.render(scene, camera);
-      const all = readCanvas(renderer);
+      const { ours, all } = clusteredAndAll(renderer, clustered, scene, camera);
       const grid = /** @type {any} */ (clustered.info.grid);
       expect([grid.tilesX, grid.tilesY]).toEqual([Math.ceil(Math.floor(w * ratio) / 16), Math.ceil(Math.floor(h * ratio) / 16)]);
       expect(ours.length).toBe(Math.floor(w * ratio) * Math.floor(h * ratio) * 4);

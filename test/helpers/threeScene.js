@@ -54,6 +54,22 @@ export function readCanvas(renderer) {
 }
 
 /**
+ * One frame's clustered image and the brute-force loop's (the adapter's loop 'all'), read from
+ * the canvas; the loop is left at 'all'.
+ * @param {THREE.WebGLRenderer} renderer @param {import('webgl-clustered-lights/three').ClusteredLights} clustered
+ * @param {THREE.Object3D} scene @param {THREE.PerspectiveCamera} camera
+ */
+export function clusteredAndAll(renderer, clustered, scene, camera) {
+  clustered.setLoop('clustered');
+  clustered.update(camera);
+  renderer.render(scene, camera);
+  const ours = readCanvas(renderer);
+  clustered.setLoop('all');
+  renderer.render(scene, camera);
+  return { ours, all: readCanvas(renderer) };
+}
+
+/**
  * 16 point and 8 spot lights as three.js lights (seeded): distance 5-10 m, decay 2, spots of
  * 17-52 degrees with penumbras from 0 to 1, aimed down and out.
  * @param {number} seed

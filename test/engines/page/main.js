@@ -9,6 +9,7 @@ import { compareLists, makeGrid, referenceCull, viewLights } from 'webgl-cluster
 import { createSceneRenderer } from '../../../scenes/renderer.js';
 import { camera } from '../../helpers/gpu.js';
 import { SCENES } from '../scenes.js';
+import { nonFiniteMask } from './finite.js';
 import { threeScene } from './three.js';
 
 /** @param {Uint8Array} u8 */
@@ -84,12 +85,7 @@ function nonFinite(gl, own, renderers, layers, frame) {
   render(gl, renderers, layers, frame, fb, px, gl.FLOAT);
   gl.bindFramebuffer(gl.FRAMEBUFFER, null);
   gl.deleteFramebuffer(fb); gl.deleteTexture(color); gl.deleteRenderbuffer(depth);
-  const mask = new Uint8Array(w * h);
-  let count = 0;
-  for (let y = 0; y < h; y++) for (let x = 0; x < w; x++) {
-    const i = 4 * (y * w + x);
-    if (!(Number.isFinite(px[i]) && Number.isFinite(px[i + 1]) && Number.isFinite(px[i + 2]))) { mask[(h - 1 - y) * w + x] = 1; count++; }
-  }
+  const { count, mask } = nonFiniteMask(px, w, h);
   return { count, mask: base64(mask) };
 }
 

@@ -10,7 +10,8 @@
 import * as THREE from 'three';
 import { compareLists, makeGrid, referenceCull, viewLights } from 'webgl-clustered-lights/reference';
 import { ClusteredLights } from 'webgl-clustered-lights/three';
-import { freeRenderers, makeRenderer, readCanvas, yardLights, yardScene } from '../../helpers/threeScene.js';
+import { clusteredAndAll, freeRenderers, makeRenderer, readCanvas, yardLights, yardScene } from '../../helpers/threeScene.js';
+import { nonFiniteMask } from './finite.js';
 
 /**
  * Non-finite pixels of the adapter's render into a float target (three.js applies no tone
@@ -26,12 +27,7 @@ function nonFinite(renderer, scene, camera, w, h, toB64) {
   renderer.readRenderTargetPixels(target, 0, 0, w, h, px);
   renderer.setRenderTarget(null);
   target.dispose();
-  const mask = new Uint8Array(w * h);
-  let count = 0;
-  for (let y = 0; y < h; y++) for (let x = 0; x < w; x++) {
-    const i = 4 * (y * w + x);
-    if (!(Number.isFinite(px[i]) && Number.isFinite(px[i + 1]) && Number.isFinite(px[i + 2]))) { mask[(h - 1 - y) * w + x] = 1; count++; }
-  }
+  const { count, mask } = nonFiniteMask(px, w, h);
   return { count, mask: toB64(mask) };
 }
 
@@ -57,12 +53,8 @@ export async function threeScene(def, toB64) {
     clustered.setLights(lights);
     clustered.patch(scene);
     clustered.update(camera);
-    renderer.render(scene, camera);
-    const image = readCanvas(renderer);
     const notFinite = nonFinite(renderer, scene, camera, w, h, toB64);
-    clustered.setLoop('all');
-    renderer.render(scene, camera);
-    const brute = readCanvas(renderer);
+    const { ours: image, all: brute } = clusteredAndAll(renderer, clustered, scene, camera);
     const got = await clustered.readClusters();
     const grid = /** @type {any} */ (clustered.info.grid);
     const g = makeGrid({ width: w, height: h, tileSize: grid.tileSize, slices: grid.slices, near: camera.near, far: camera.far, sliceNear: options.sliceNear ?? null, projection: camera.projectionMatrix.elements });
