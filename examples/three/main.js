@@ -110,7 +110,7 @@ addEventListener('resize', () => {
 });
 
 let frames = 0, cpu = 0, last = performance.now();
-renderer.setAnimationLoop((now) => {
+renderer.setAnimationLoop((/** @type {number} */ now) => {
   const t0 = performance.now();
   controls.update();
   motion.uniforms.time.value = now / 1000;
