@@ -14,7 +14,7 @@ export default defineConfig({
       { find: /^webgl-clustered-lights\/three$/, replacement: fileURLToPath(new URL('../src/three/index.js', import.meta.url)) },
     ],
   },
-  optimizeDeps: { include: ['lil-gui', 'twgl.js', 'gl-matrix', 'three', 'three/addons/controls/OrbitControls.js'] },
+  optimizeDeps: { include: ['lil-gui', 'twgl.js', 'gl-matrix'] },
   server: { host: '127.0.0.1', port: 5173, strictPort: false, open: false, fs: { allow: [fileURLToPath(new URL('..', import.meta.url))] } },
   build: { outDir: fileURLToPath(new URL('../dist-playground', import.meta.url)), emptyOutDir: true },
 });

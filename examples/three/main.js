@@ -81,7 +81,7 @@ const motion = new THREE.ShaderMaterial({
     precision highp float;
     uniform float time;
     out vec4 texel;
-    float hash(float n) { return fract(sin(n * 12.9898) * 43758.5453); }
+    float hash(float x) { return fract(sin(x * 12.9898) * 43758.5453); }
     vec3 hue(float h) { return clamp(abs(mod(h * 6.0 + vec3(0.0, 4.0, 2.0), 6.0) - 3.0) - 1.0, 0.0, 1.0); }
     void main() {
       int col = int(gl_FragCoord.x), row = int(gl_FragCoord.y);
