@@ -11,6 +11,7 @@ export default defineConfig({
     alias: [
       { find: /^webgl-clustered-lights$/, replacement: fileURLToPath(new URL('../src/index.js', import.meta.url)) },
       { find: /^webgl-clustered-lights\/reference$/, replacement: fileURLToPath(new URL('../src/reference/index.js', import.meta.url)) },
+      { find: /^webgl-clustered-lights\/three$/, replacement: fileURLToPath(new URL('../src/three/index.js', import.meta.url)) },
     ],
   },
   optimizeDeps: { include: ['lil-gui', 'twgl.js', 'gl-matrix'] },
