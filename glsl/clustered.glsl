@@ -110,7 +110,7 @@ bool clNext(inout ClCursor c) {
       uint wb = clLowestBit(c.words);
       c.words ^= wb;
       c.word = 32 * c.group + clBitIndex(wb);
-      c.bits = clTileWord(c.tile, c.word) & clSliceWord(0, c.fine, c.word);
+      c.bits = clTileWord(c.tile, c.word) & clFineSliceWord(c.fine, c.word);
       c.chan = 0;
     } else {
       c.group++;
@@ -167,7 +167,7 @@ vec3 clShade(ClSurface s) {
         uint wb = clLowestBit(words);
         words ^= wb;
         int w = 32 * g + clBitIndex(wb);
-        uvec4 bits = clTileWord(cell.tile, w) & clSliceWord(0, cell.fine, w);
+        uvec4 bits = clTileWord(cell.tile, w) & clFineSliceWord(cell.fine, w);
         for (int ch = 0; ch < 4; ch++) {
           uint b = bits[ch];
           while (b != 0u) {

@@ -12,6 +12,7 @@
 #include "common"
 #include "grid"
 #include "masks"
+#include "levels"
 #include "tests"
 #include "boundsRecord"
 #include "tiles"

@@ -13,6 +13,7 @@ import fullscreenVert from './fullscreen.vert?raw';
 import grid from './grid.glsl?raw';
 import lightBoundsVert from './lightBounds.vert?raw';
 import lightRasterVert from './lightRaster.vert?raw';
+import levels from './levels.glsl?raw';
 import lights from './lights.glsl?raw';
 import maskQuad from './maskQuad.glsl?raw';
 import masks from './masks.glsl?raw';
@@ -28,7 +29,7 @@ import tileMaskFrag from './tileMask.frag?raw';
 
 /** All GLSL sources by the name `#include` and the passes use. */
 export const sources = Object.freeze({
-  bounds, boundsRecord, brdf, clustered, common, grid, lights, maskQuad, masks, records, tests, tiles,
+  bounds, boundsRecord, brdf, clustered, common, grid, levels, lights, maskQuad, masks, records, tests, tiles,
   'depthTiles.frag': depthTilesFrag,
   'compact.vert': compactVert, 'compact.frag': compactFrag, 'discard.frag': discardFrag, 'fullscreen.vert': fullscreenVert,
   'lightBounds.vert': lightBoundsVert, 'lightRaster.vert': lightRasterVert, 'occupancy.frag': occupancyFrag,

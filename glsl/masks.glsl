@@ -5,13 +5,13 @@
 // row). Slice masks likewise, with blocks of CL_SLICE_BLOCK x 1 texels: the word's fine slices
 // (level 0), then pairs of them (level 1), then quadruples, the slices (level 2), side by side;
 // level m says "light i may touch an aligned run of 2^m fine slices" (tiles.glsl clusters are such
-// runs). Level 0 lives in clSliceMask (the lightRaster pass draws it), levels 1 and 2 in
-// clSliceLevels (the sliceLevels pass ORs them from level 0), each at its place in the block.
+// runs). Level 0 lives in clSliceMask (the lightRaster pass draws it), levels 1 and 2 in another
+// texture (the sliceLevels pass ORs them from level 0; levels.glsl reads them), each at its place
+// in the block.
 // Occupancy: bit j of group g is set when word 32g + j is non-zero, so loops skip empty words;
 // the slice occupancy covers every level.
 uniform highp sampler2D clTileMask;
 uniform highp sampler2D clSliceMask;
-uniform highp sampler2D clSliceLevels;
 uniform highp usampler2D clTileOcc;
 uniform highp usampler2D clSliceOcc;
 uniform ivec4 clMaskLayout; // blocks per row: tile mask, slice mask, tile occupancy, slice occupancy
@@ -38,11 +38,13 @@ uvec4 clDecodeMask(vec4 v) {
 uvec4 clTileWord(ivec2 t, int w) {
   return clDecodeMask(texelFetch(clTileMask, clAtlasTexel(w, clMaskLayout.x, clGrid.xy, t), 0));
 }
-// Word w of run c at level m (level 0: fine slice c).
-uvec4 clSliceWord(int m, int c, int w) {
-  ivec2 at = clAtlasTexel(w, clMaskLayout.y, ivec2(CL_SLICE_BLOCK, 1), ivec2(clSliceLevelOffset(m) + c, 0));
-  return clDecodeMask(m == 0 ? texelFetch(clSliceMask, at, 0) : texelFetch(clSliceLevels, at, 0));
+// Where word w of run c at level m lives in the slice-mask atlas (level 0: fine slice c).
+ivec2 clSliceTexel(int m, int c, int w) {
+  return clAtlasTexel(w, clMaskLayout.y, ivec2(CL_SLICE_BLOCK, 1), ivec2(clSliceLevelOffset(m) + c, 0));
 }
+
+// Word w of fine slice f.
+uvec4 clFineSliceWord(int f, int w) { return clDecodeMask(texelFetch(clSliceMask, clSliceTexel(0, f, w), 0)); }
 
 vec4 clEncodeMask(uvec4 v) {
 #if CL_MASK_FLOAT

@@ -17,7 +17,7 @@ void main() {
   uvec4 v = uvec4(0u);
   if (m > 0 && w < clCounts.y) {
     int c = x - clSliceLevelOffset(m);
-    for (int f = c << m; f < (c + 1) << m; f++) v |= clSliceWord(0, f, w);
+    for (int f = c << m; f < (c + 1) << m; f++) v |= clFineSliceWord(f, w);
   }
   clLevel = clEncodeMask(v);
 }

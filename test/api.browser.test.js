@@ -323,6 +323,20 @@ describe('overflow never drops a light', () => {
 });
 
 describe('binding without twgl', () => {
+  test.each(['auto', 'off'])('the chunk samples exactly the textures it names (depthCulling %s): no stray sampler on an application\'s unit', (depthCulling) => {
+    const { raw: gl, cl } = plazaSetup(64, { depthCulling });
+    const r = createSceneRenderer(gl, cl, plazaMesh());
+    const p = r.programInfo.program;
+    const samplers = [];
+    for (let i = 0; i < gl.getProgramParameter(p, gl.ACTIVE_UNIFORMS); i++) {
+      const u = gl.getActiveUniform(p, i);
+      if (![gl.FLOAT, gl.FLOAT_VEC2, gl.FLOAT_VEC3, gl.FLOAT_VEC4, gl.INT, gl.INT_VEC4, gl.FLOAT_MAT4].includes(u.type)) samplers.push(u.name);
+    }
+    expect(samplers.sort()).toEqual([...cl.textureUniforms].sort());
+    expect(gl.getError()).toBe(gl.NO_ERROR);
+    r.dispose(); cl.dispose();
+  });
+
   test('bindUniforms() on a raw WebGL2 program renders the same image as twgl.setUniforms', () => {
     const { raw: gl, cl } = plazaSetup(256, { checkErrors: true });
     const r = createSceneRenderer(gl, cl, plazaMesh());
