@@ -64,13 +64,13 @@ async function main() {
     if (r.failed) throw new Error(r.failed);
     console.log(`renderer: ${r.info?.renderer}`);
     const passes = [...new Set(r.methods.flatMap((/** @type {any} */ m) => Object.keys(m.gpuMsByPass || {})))];
-    const head = ['config', 'frame ms', ...passes.map((p) => `${p} ms`), 'grid', 'evaluated', 'FP ratio', 'FN'];
+    const head = ['config', 'frame ms', ...passes.map((p) => `${p} ms`), 'grid', 'walked', 'evaluated', 'FP ratio', 'FN'];
     const rows = r.methods.map((/** @type {any} */ m, k) => {
       if (m.failed) return [o.configs[k].name, `FAILED: ${m.failed}`];
       const g = m.grid ? `${m.grid.tilesX}x${m.grid.tilesY}x${m.grid.slices}` : '-';
       const c = m.culling;
       return [o.configs[k].name, fmt(median(m.ms)), ...passes.map((p) => fmt(m.gpuMsByPass?.[p])), g,
-        c ? fmt(c.evaluatedPerFragment.mean) : '-', c ? c.falsePositiveRatio?.toFixed(2) ?? '-' : '-', c ? String(c.falseNegatives) : '-'];
+        c ? fmt(c.walkedPerFragment?.mean) : '-', c ? fmt(c.evaluatedPerFragment.mean) : '-', c ? c.falsePositiveRatio?.toFixed(2) ?? '-' : '-', c ? String(c.falseNegatives) : '-'];
     });
     const width = head.map((h, i) => Math.max(h.length, ...rows.map((row) => String(row[i] ?? '').length)));
     for (const row of [head, ...rows]) console.log(row.map((v, i) => String(v ?? '').padStart(width[i])).join('  '));

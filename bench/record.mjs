@@ -40,7 +40,7 @@ export function makeRecord(c, r, g) {
     cpuMsPerFrame: quantile(cpu, 0.5), cpuMsP90: quantile(cpu, 0.9),
     gpuMsByPass: ok ? r.gpuMsByPass ?? null : null,
     error, errorNote,
-    culling: cul ? { evaluatedPerFragment: cul.evaluatedPerFragment, reachingPerFragment: cul.reachingPerFragment, falsePositiveRatio: cul.falsePositiveRatio, falseNegatives: cul.falseNegatives, fragments: cul.fragments, bucketCheck: cul.bucketCheck } : null,
+    culling: cul ? { evaluatedPerFragment: cul.evaluatedPerFragment, walkedPerFragment: cul.walkedPerFragment ?? null, reachingPerFragment: cul.reachingPerFragment, falsePositiveRatio: cul.falsePositiveRatio, falseNegatives: cul.falseNegatives, fragments: cul.fragments, bucketCheck: cul.bucketCheck } : null,
     cullingNote: cul ? (c.method === 'brute-force' ? 'brute force evaluates every light at every fragment' : null) : engine ? 'not measurable from outside the engine (no access to its per-fragment lists)' : 'not measured',
     lodChange: ok ? r.lodChange ?? null : null,
     clusterStats: ok ? r.clusterStats ?? null : null, memoryBytes: ok ? r.memory ?? null : null,

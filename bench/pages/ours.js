@@ -22,7 +22,7 @@ import { cameraMatrices, sceneDef } from './scene.js';
  * @property {number} batch lights per draw in the measurement passes
  * @property {boolean} [checkBuckets] also count reaching lights by a loop over all lights and compare
  * @property {Record<string, any>} [options] library options that override the grid's (bench/profile.mjs experiments)
- * @property {boolean} [prepass] run the module's depth pre-pass and give update() its depth (default: when the variant or options ask for depth culling)
+ * @property {boolean | 'only'} [prepass] run the module's depth pre-pass and give update() its depth (default: when the variant or options ask for depth culling)
  * @property {boolean | 'min'} [profile] time every pass and the forward draw between full syncs (any browser; perturbing);
  *   'min': report each pass's fastest frame instead of the median
  */
@@ -79,8 +79,11 @@ export async function createOurs(cfg) {
   const depthOn = cfg.prepass ?? (cfg.options?.depthCulling ?? v.depthCulling ?? 'off') !== 'off';
   // Depth-aware culling: the module's depth pre-pass (a depth-only draw of the scene) every frame,
   // timed with the frame, then update() with that depth.
-  const update = (/** @type {{view: any, projection: any}} */ c, /** @type {ArrayLike<number>} */ viewProj) =>
-    cl.update(depthOn ? { ...c, depth: cl.depthPrepass(renderer.drawDepth(viewProj)) } : c);
+  // (prepass 'only': the pre-pass runs, update() gets no depth: what the pre-pass alone costs)
+  const update = (/** @type {{view: any, projection: any}} */ c, /** @type {ArrayLike<number>} */ viewProj) => {
+    const depth = depthOn ? cl.depthPrepass(renderer.drawDepth(viewProj)) : null;
+    cl.update(depth && cfg.prepass !== 'only' ? { ...c, depth } : c);
+  };
   /** @type {Record<string, number[]>} */ const passes = {};
   let lastPassFrame = -1;
   const frame = { viewProj: cam.viewProj, eye: cam.eye, mode: brute ? 1 : 0, ...def.material };

@@ -42,7 +42,10 @@ void main() {
     // Lights the list makes the shader evaluate, and those of them that reach: the list has no
     // duplicates, so the second is the reaching lights found in the list.
     float evaluated = 0.0, found = 0.0, reach = 0.0;
-    for (ClCursor c = clBegin(gl_FragCoord.xy, vPos); clNext(c);) {
+    ClCursor c = clBegin(gl_FragCoord.xy, vPos);
+    bool walk = c.overflow;
+    float entries = float(c.count);
+    while (clNext(c)) {
       evaluated += 1.0;
       if (reaches(vPos, c.light)) found += 1.0;
     }
@@ -51,7 +54,8 @@ void main() {
       ivec2 sc = texelFetch(uBucketCells, b, 0).xy;
       for (int k = sc.x; k < sc.x + sc.y; k++) if (reaches(vPos, texelFetch(uBucketIndices, ivec2(k & 4095, k >> 12), 0).x)) reach += 1.0;
     }
-    outColor = vec4(evaluated, reach, found, 1.0);
+    // alpha: 1 + the entries the fragment walks (those it skips by their depth steps included)
+    outColor = vec4(evaluated, reach, found, 1.0 + (walk ? evaluated : entries));
   }
 }
 `;
@@ -140,12 +144,12 @@ export function createProbes(gl, cl, mesh, width, height) {
       const px = render(1, f);
       const full = check ? render(2, f) : null;
       /** @type {number[]} */ const evaluated = [];
-      let sumEval = 0, sumReach = 0, falseNegatives = 0, fragments = 0, maxReach = 0, bucketMismatches = 0;
+      let sumEval = 0, sumReach = 0, sumWalked = 0, falseNegatives = 0, fragments = 0, maxReach = 0, bucketMismatches = 0;
       for (let p = 0; p < px.length; p += 4) {
         if (px[p + 3] < 0.5) continue; // background
         fragments++;
         evaluated.push(px[p]);
-        sumEval += px[p]; sumReach += px[p + 1];
+        sumEval += px[p]; sumReach += px[p + 1]; sumWalked += px[p + 3] - 1;
         if (px[p + 1] > maxReach) maxReach = px[p + 1];
         falseNegatives += px[p + 1] - px[p + 2];
         if (full && full[p + 1] !== px[p + 1]) bucketMismatches++;
@@ -156,6 +160,8 @@ export function createProbes(gl, cl, mesh, width, height) {
         fragments,
         evaluatedPerFragment: { mean: fragments ? sumEval / fragments : 0, p99: pick(0.99), max: evaluated.length ? evaluated[evaluated.length - 1] : 0 },
         reachingPerFragment: { mean: fragments ? sumReach / fragments : 0, max: maxReach },
+        // entries walked (an entry whose depth steps miss the fragment is skipped unfetched: not evaluated)
+        walkedPerFragment: { mean: fragments ? sumWalked / fragments : 0 },
         // Ratio of means (sum evaluated / sum reaching): defined even where a fragment has no light.
         falsePositiveRatio: sumReach ? sumEval / sumReach : null,
         falseNegatives,
