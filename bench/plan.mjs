@@ -7,46 +7,50 @@
 const SLICE_NEAR = { plaza: 10, street: null, indoor: null };
 
 /**
- * The "skip what a scene doesn't need" items (issue 7), each measured against the head grid with
- * everything else equal, in the same page: library options, plus page switches (lean: the managed
- * forward program in its leanest variant; still: the camera does not move, so update() skips).
+ * The "skip what a scene doesn't need" items (issue 7), each measured against the head (the
+ * defaults, with the depth pre-pass) with everything else equal, in the same page: library
+ * options, plus page switches (lean: the managed forward program in its leanest variant; still:
+ * the camera does not move, so update() skips; prepass false: no depth given).
  */
 export const VARIANTS = {
+  'no depth': { prepass: false },
   'depth behind': { depthCulling: 'behind' },
-  'depth range': { depthCulling: 'range' },
   'occupancy off': { occupancy: false },
   'lean shader': { lean: true },
   'lod 2 px': { lodPixels: 2 },
   'lod 4 px': { lodPixels: 4 },
   'lod 8 px': { lodPixels: 8 },
   'unchanged frames': { still: true },
-  'depth range + lean shader': { depthCulling: 'range', lean: true },
 };
 
 /** The items measured on the plaza and street views (8 px LOD only where lights are small). */
 export const SKIP_ITEMS = Object.keys(VARIANTS).filter((k) => k !== 'lod 8 px');
 
-/** What an application shading only opaque surfaces would turn on: quoted beside the other engines too. */
-export const TUNED = 'depth range + lean shader';
+/** Ours with the leanest forward variant as well: quoted beside the other engines too. */
+export const TUNED = 'lean shader';
 
 /**
- * Our grids, named. Tile sizes are for 320x180 and scale with the width (12 px here is 48 px at
- * 1280x720). 'head' is the configuration quoted in the ratios: picked from an interleaved grid
- * experiment at 1,024 and 4,096 plaza lights before the run (in SwiftShader the compaction pass
- * costs about 5 us per cluster, so fewer, deeper clusters win); every grid is reported.
- * @type {Record<string, {tileSize: number, slices: number, sliceNear: 'scene' | null, capacity: number, maskFormat: string, unscaled?: boolean}>}
+ * Our configurations, named. 'head' is the one every ratio quotes: createClusteredLighting(gl)
+ * with no option at all, fed the module's depth pre-pass, as the README's first example does.
+ * 'nodepth' is the same without the pre-pass (what an application that gives no depth gets).
+ * The rest is the grid sweep: hand-picked tile sizes (for 320x180, scaled with the width unless
+ * `unscaled`) and slices against the defaults' own choices; 'old' is the hand-tuned grid the
+ * benchmark quoted before the defaults were made fast (12 px, 48 slices from 10 m, 126 lights
+ * per cluster, no depth).
+ * @type {Record<string, {tileSize?: number, slices?: number, sliceNear?: 'scene' | null, capacity?: number, maskFormat?: string, prepass: boolean, unscaled?: boolean}>}
  */
 export const GRIDS = {
-  head: { tileSize: 12, slices: 48, sliceNear: 'scene', capacity: 126, maskFormat: 'float' },
-  rgba8: { tileSize: 12, slices: 48, sliceNear: 'scene', capacity: 126, maskFormat: 'rgba8' },
-  t8: { tileSize: 8, slices: 48, sliceNear: 'scene', capacity: 126, maskFormat: 'float' },
-  t16: { tileSize: 16, slices: 48, sliceNear: 'scene', capacity: 126, maskFormat: 'float' },
-  t32: { tileSize: 32, slices: 48, sliceNear: 'scene', capacity: 126, maskFormat: 'float' },
-  s24: { tileSize: 12, slices: 24, sliceNear: null, capacity: 126, maskFormat: 'float' },
-  s96: { tileSize: 12, slices: 96, sliceNear: 'scene', capacity: 126, maskFormat: 'float' },
-  c32: { tileSize: 12, slices: 48, sliceNear: 'scene', capacity: 32, maskFormat: 'float' },
-  t16s24: { tileSize: 16, slices: 24, sliceNear: null, capacity: 126, maskFormat: 'float' },
-  lib: { tileSize: 32, slices: 24, sliceNear: null, capacity: 126, maskFormat: 'auto', unscaled: true }, // the library defaults as they are
+  head: { prepass: true },
+  nodepth: { prepass: false },
+  rgba8: { maskFormat: 'rgba8', prepass: true },
+  t4: { tileSize: 4, prepass: true },
+  t6: { tileSize: 6, prepass: true },
+  t8: { tileSize: 8, prepass: true },
+  t12: { tileSize: 12, prepass: true },
+  t16: { tileSize: 16, prepass: true },
+  s8: { slices: 8, prepass: true },
+  s32: { slices: 32, prepass: true },
+  old: { tileSize: 12, slices: 48, sliceNear: 'scene', capacity: 126, maskFormat: 'float', prepass: false },
 };
 
 /**
@@ -66,8 +70,10 @@ const FIREFOX_THREE_MAX = 256;
  */
 function gridOf(grid, scene, width) {
   const g = GRIDS[/** @type {keyof typeof GRIDS} */ (grid)];
-  const tileSize = g.unscaled ? g.tileSize : Math.max(1, Math.round((g.tileSize * width) / 320));
-  return { name: grid, tileSize, slices: g.slices, sliceNear: g.sliceNear === 'scene' ? SLICE_NEAR[/** @type {'plaza'} */ (scene)] : g.sliceNear, capacity: g.capacity, maskFormat: g.maskFormat };
+  const tileSize = g.tileSize === undefined || g.unscaled ? g.tileSize : Math.max(1, Math.round((g.tileSize * width) / 320));
+  const sliceNear = g.sliceNear === 'scene' ? SLICE_NEAR[/** @type {'plaza'} */ (scene)] : g.sliceNear;
+  // Unset fields stay undefined: the page leaves them to the library's defaults.
+  return { name: grid, tileSize, slices: g.slices, sliceNear, capacity: g.capacity, maskFormat: g.maskFormat, prepass: g.prepass };
 }
 
 /**
@@ -86,7 +92,7 @@ function group(g, m) {
     if (g.scene !== 'plaza') continue;
     // three.js + ours (the adapter) runs on ours' head grid, so the two rows differ by three.js only.
     const grid = e === THREE_OURS ? gridOf('head', g.scene, g.width) : null;
-    cases.push({ ...g, page: e, method: e, grid, skip: max !== undefined && g.lights > max ? `not run: three.js failed to link at ${max} lights (its uniforms hold every light)` : null });
+    cases.push({ ...g, page: e === PLAYCANVAS_ISQ ? 'playcanvas' : e, method: e, grid, skip: max !== undefined && g.lights > max ? `not run: three.js failed to link at ${max} lights (its uniforms hold every light)` : null });
   }
   for (const v of m.threeVariants || []) cases.push({ ...g, page: THREE_OURS, method: THREE_OURS, grid: gridOf('head', g.scene, g.width), variant: { name: v, ...THREE_VARIANTS[/** @type {keyof typeof THREE_VARIANTS} */ (v)] } });
   return { key: `${g.tag}/${g.scene}/${g.lights}/${g.eps ?? 'scene'}/${g.width}x${g.height}`, ...g, cases, noReference: /** @type {string | null} */ (null) };
@@ -96,7 +102,9 @@ function group(g, m) {
 const THREE_OURS = 'three-ours';
 /** The adapter's two ways of keeping three.js's GL state cache true after update(), measured side by side. */
 const THREE_VARIANTS = { 'state restore': { state: 'restore' } };
-const ENGINES = ['babylon', 'playcanvas', 'three', THREE_OURS];
+/** PlayCanvas with LIGHTFALLOFF_INVERSESQUARED, its physically based falloff (the same family as ours). */
+const PLAYCANVAS_ISQ = 'playcanvas-isq';
+const ENGINES = ['babylon', 'playcanvas', PLAYCANVAS_ISQ, 'three', THREE_OURS];
 const R = { width: 320, height: 180 };
 const halvings = (/** @type {number} */ k) => Array.from({ length: k }, (_, i) => 1 / 16 / 2 ** i);
 /**
@@ -128,7 +136,7 @@ function planFor(mode) {
   /** @type {any[]} */ const groups = [];
   if (mode === 'tiny') {
     const t = { scene: 'plaza', lights: 32, eps: 1 / 16, width: 128, height: 72, tag: 'tiny' };
-    groups.push(group(t, { grids: ['head'], variants: [TUNED], cpu: true, brute: true, engines: ENGINES }));
+    groups.push(group(t, { grids: ['head', 'nodepth'], variants: [TUNED], cpu: true, brute: true, engines: ENGINES }));
     groups.push(group({ ...t, scene: 'indoor', eps: null }, { grids: ['head'] }));
     groups.push(group({ ...t, scene: 'street', tag: 'skip' }, { variants: SKIP_ITEMS }));
     groups.push(group({ ...t, tag: 'three-state' }, { engines: [THREE_OURS], threeVariants: ['state restore'] }));
@@ -136,7 +144,7 @@ function planFor(mode) {
   }
   if (mode === 'quick') {
     // About 6 minutes on 2 cores; brute force at 4,096 lights is 5 frames of ~5.6 s.
-    for (const n of [1024, 4096]) groups.push(group({ scene: 'plaza', lights: n, eps: 1 / 16, ...R, tag: 'lights' }, { grids: n === 4096 ? ['head', 'rgba8'] : ['head'], variants: [TUNED], cpu: true, brute: true, engines: ENGINES }));
+    for (const n of [1024, 4096]) groups.push(group({ scene: 'plaza', lights: n, eps: 1 / 16, ...R, tag: 'lights' }, { grids: ['head', 'nodepth', 'old'], variants: [TUNED], cpu: true, brute: true, engines: ENGINES }));
     groups.push(group({ scene: 'plaza', lights: 256, eps: 1 / 16, ...R, tag: 'lights' }, { engines: ['three', THREE_OURS] }));
     groups.push(group({ scene: 'indoor', lights: 1024, eps: null, ...R, tag: 'lights' }, { cpu: true }));
     groups.push(group({ scene: 'plaza', lights: 1024, eps: 1 / 64, ...R, tag: 'eps' }, {}));
@@ -147,7 +155,7 @@ function planFor(mode) {
   }
   const counts = [256, 1024, 4096, 16384, 65536];
   for (const n of counts) {
-    const g = group({ scene: 'plaza', lights: n, eps: 1 / 16, ...R, tag: 'lights' }, { grids: n === 1024 ? ['head', 'rgba8', 't16s24'] : ['head', 'rgba8'], variants: [TUNED], cpu: true, brute: n <= 4096, engines: ENGINES });
+    const g = group({ scene: 'plaza', lights: n, eps: 1 / 16, ...R, tag: 'lights' }, { grids: ['head', 'nodepth', 'rgba8', 'old'], variants: [TUNED], cpu: true, brute: n <= 4096, engines: ENGINES });
     groups.push(g);
   }
   // Brute force at 16,384 lights is ~80 s a frame at 320x180 here: measured at 160x90 instead, with ours beside it.
@@ -160,13 +168,13 @@ function planFor(mode) {
     groups.push(g);
   }
   // Cut-off sweep (1,024 plaza lights): range = sqrt(1 / eps); two grids, the CPU culler, brute force.
-  for (const eps of halvings(5).slice(1)) groups.push(group({ scene: 'plaza', lights: 1024, eps, ...R, tag: 'eps' }, { grids: ['head', 't16s24'], cpu: true, brute: true }));
+  for (const eps of halvings(5).slice(1)) groups.push(group({ scene: 'plaza', lights: 1024, eps, ...R, tag: 'eps' }, { grids: ['head', 'nodepth'], cpu: true, brute: true }));
   groups.push(...skipGroups());
   // The adapter's state hand-back: renderer.resetState() against the exact restore, every frame moving.
   groups.push(group({ scene: 'plaza', lights: 4096, eps: 1 / 16, ...R, tag: 'three-state' }, { engines: [THREE_OURS], threeVariants: ['state restore'] }));
-  groups.push(group({ scene: 'plaza', lights: 4096, eps: 1 / 16, ...R, tag: 'grid' }, { grids: ['t8', 't16', 't32', 's24', 's96', 'c32', 't16s24', 'lib'] }));
+  groups.push(group({ scene: 'plaza', lights: 4096, eps: 1 / 16, ...R, tag: 'grid' }, { grids: ['head', 't4', 't6', 't8', 't12', 't16', 's8', 's32', 'old'] }));
   // The headline light count at the canonical 1280x720 (no brute force: ~3 minutes a frame here).
-  const hd = group({ scene: 'plaza', lights: 4096, eps: 1 / 16, width: 1280, height: 720, tag: 'hd' }, { variants: [TUNED], cpu: true, engines: ['babylon', 'playcanvas'] });
+  const hd = group({ scene: 'plaza', lights: 4096, eps: 1 / 16, width: 1280, height: 720, tag: 'hd' }, { grids: ['head', 'nodepth'], variants: [TUNED], cpu: true, engines: ['babylon', 'playcanvas', PLAYCANVAS_ISQ] });
   hd.noReference = 'no reference image at 1280x720 (the physical reference takes ~8 min there); see the 320x180 rows for errors';
   groups.push(hd);
   return { mode, groups, checkBuckets: false, protocol: { warmup: 10, frames: 40, minFrames: 5, budgetMs: 8000 } };

@@ -65,7 +65,7 @@ async function main() {
     console.log(`renderer: ${r.info?.renderer}`);
     const passes = [...new Set(r.methods.flatMap((/** @type {any} */ m) => Object.keys(m.gpuMsByPass || {})))];
     const head = ['config', 'frame ms', ...passes.map((p) => `${p} ms`), 'grid', 'walked', 'evaluated', 'FP ratio', 'FN'];
-    const rows = r.methods.map((/** @type {any} */ m, k) => {
+    /** @type {string[][]} */ const rows = r.methods.map((/** @type {any} */ m, /** @type {number} */ k) => {
       if (m.failed) return [o.configs[k].name, `FAILED: ${m.failed}`];
       const g = m.grid ? `${m.grid.tilesX}x${m.grid.tilesY}x${m.grid.slices}` : '-';
       const c = m.culling;
@@ -73,7 +73,7 @@ async function main() {
         c ? fmt(c.walkedPerFragment?.mean) : '-', c ? fmt(c.evaluatedPerFragment.mean) : '-', c ? c.falsePositiveRatio?.toFixed(2) ?? '-' : '-', c ? String(c.falseNegatives) : '-'];
     });
     const width = head.map((h, i) => Math.max(h.length, ...rows.map((row) => String(row[i] ?? '').length)));
-    for (const row of [head, ...rows]) console.log(row.map((v, i) => String(v ?? '').padStart(width[i])).join('  '));
+    for (const row of [head, ...rows]) console.log(row.map((v, /** @type {number} */ i) => String(v ?? '').padStart(width[i])).join('  '));
     for (const [k, m] of r.methods.entries()) if (m.clusterStats) console.log(`${o.configs[k].name}: clusters ${m.clusterStats.clusters}, non-empty ${m.clusterStats.nonEmpty}, pairs ${m.clusterStats.lightClusterPairs}, max ${m.clusterStats.maxPerCluster}, overflowed ${m.clusterStats.overflowed}`);
     if (r.consoleErrors?.length) console.log(`console errors: ${r.consoleErrors.join(' | ')}`);
   } finally {

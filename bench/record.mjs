@@ -13,11 +13,13 @@ export function quantile(a, q) {
 /** The images of Babylon.js and three.js are comparable to ours (docs/plaza.md); PlayCanvas's are not. */
 export const NOT_COMPARABLE = {
   playcanvas: 'not comparable: PlayCanvas falls off as 1 - d/r (its inverse-squared option multiplies by 16) and its diffuse has no 1/pi, so its image is much brighter than the physical reference by construction',
+  'playcanvas-isq': 'not comparable: PlayCanvas\'s inverse-squared falloff multiplies by 16 and its diffuse has no 1/pi, so its image differs from the physical reference by construction',
 };
 const AGAINST = 'physical reference (inverse square, infinite range, every light), same exposure, clamped 0..1';
 
 /**
- * @param {any} c the planned case @param {any} r what the page returned for it
+ * @param {any} c the planned case @param {any} r what the page returned for it (for ours also `grid`, the grid the module
+ *   chose, and `capacity`: with the defaults the module picks them itself)
  * @param {{refNote?: string}} g why the group has no reference, if it has none
  */
 export function makeRecord(c, r, g) {
@@ -28,13 +30,14 @@ export function makeRecord(c, r, g) {
   else if (NOT_COMPARABLE[/** @type {'playcanvas'} */ (c.method)]) errorNote = NOT_COMPARABLE[/** @type {'playcanvas'} */ (c.method)];
   else if (r.error) error = { ...r.error, against: AGAINST };
   else errorNote = g.refNote || r.measureFailed || 'no reference image';
-  const engine = ['babylon', 'playcanvas', 'three', 'three-ours'].includes(c.method);
+  const engine = ['babylon', 'playcanvas', 'playcanvas-isq', 'three', 'three-ours'].includes(c.method);
   const cul = ok ? r.culling || null : null;
   return {
     id: c.id, group: c.groupKey, tag: c.tag, scene: c.scene, method: c.method, variant: c.variant || null, shaderVariant: ok ? r.shaderVariant ?? null : null, engine: engine ? ENGINE_VERSIONS[/** @type {'three'} */ (c.method)] : null,
     lights: c.lights, lightsUsed: !ok ? null : engine ? r.lightsUsed ?? null : c.lights,
     width: c.width, height: c.height, eps: c.eps, range: c.eps ? Math.sqrt(1 / c.eps) : 'the scene\'s own ranges (1.5..4 m)',
-    grid: c.grid && c.method !== 'brute-force' ? { ...c.grid, tilesX: r.grid?.tilesX ?? null, tilesY: r.grid?.tilesY ?? null, clusters: r.grid?.clusters ?? null, maskFormatUsed: r.maskFormat ?? null } : r.engineConfig || null,
+    grid: c.grid && c.method !== 'brute-force' ? { ...c.grid, tilesX: r.grid?.tilesX ?? null, tilesY: r.grid?.tilesY ?? null, clusters: r.grid?.clusters ?? null, maskFormatUsed: r.maskFormat ?? null,
+      tileSizeUsed: r.grid?.tileSize ?? null, slicesUsed: r.grid?.slices ?? null, capacityUsed: r.capacity ?? null } : r.engineConfig || null,
     msMedian: quantile(ms, 0.5), msP90: quantile(ms, 0.9), frames: ms.length, warmupFrames: r.warmupFrames ?? null,
     firstFrameMs: r.firstFrameMs ?? null, setupMs: r.setupMs ?? null,
     cpuMsPerFrame: quantile(cpu, 0.5), cpuMsP90: quantile(cpu, 0.9),
@@ -50,7 +53,7 @@ export function makeRecord(c, r, g) {
 }
 
 /** Versions of the other engines (from their package.json at run time; filled by run.mjs). */
-export const ENGINE_VERSIONS = { babylon: '', playcanvas: '', three: '', 'three-ours': '' };
+export const ENGINE_VERSIONS = { babylon: '', playcanvas: '', 'playcanvas-isq': '', three: '', 'three-ours': '' };
 
 const NUM = (/** @type {any} */ v) => v === null || (typeof v === 'number' && Number.isFinite(v));
 

@@ -2,9 +2,10 @@
 // culler and each other engine), the cut-off sweep's growth per halving of eps, CPU time against
 // light count, false negatives; and the Markdown/console tables that show them.
 
+/** Ours as every ratio quotes it: the defaults, with the depth pre-pass (plan.mjs GRIDS.head). */
 const HEAD = (/** @type {any} */ c) => c.method === 'gpu-clustered' && c.grid?.name === 'head' && !c.variant;
-/** Ours as an application shading opaque surfaces would run it (plan.mjs TUNED). */
-const TUNED_CASE = (/** @type {any} */ c) => c.method === 'gpu-clustered' && c.variant?.name === 'depth range + lean shader';
+/** Ours with the leanest forward variant as well (plan.mjs TUNED). */
+const TUNED_CASE = (/** @type {any} */ c) => c.method === 'gpu-clustered' && c.variant?.name === 'lean shader';
 const ok = (/** @type {any} */ c) => c && !c.failed && c.msMedian != null;
 const f = (/** @type {number | null | undefined} */ v, d = 1) => (v == null || !Number.isFinite(v) ? '-' : v.toFixed(d));
 const ms = (/** @type {any} */ v) => (v == null ? '-' : v >= 1000 ? `${(v / 1000).toFixed(2)} s` : `${v.toFixed(0)} ms`);
@@ -33,7 +34,7 @@ export function summarize(r) {
   }).filter(Boolean));
   const at = (/** @type {string} */ scene, /** @type {number} */ n, w = 320) => ratios.find((x) => (x.tag === 'lights' || x.tag === 'tiny') && x.scene === scene && x.lights === n && x.eps === 1 / 16 && x.width === w);
   const key = at('plaza', 4096) || at('plaza', 32, 128);
-  const engines = ['babylon', 'playcanvas', 'three'].map((e) => {
+  const engines = ['babylon', 'playcanvas', 'playcanvas-isq', 'three'].map((e) => {
     const rs = ratios.filter((x) => x.scene === 'plaza' && x.slowerBy[e] != null);
     const fails = cases.filter((/** @type {any} */ c) => c.method === e && c.failed).map((/** @type {any} */ c) => ({ lights: c.lights, width: c.width, why: c.failed }));
     const tuned = rs.filter((x) => x.slowerThanTunedBy[e] != null);

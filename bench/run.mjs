@@ -54,7 +54,7 @@ export async function runBench(o) {
   const plan = makePlan(o.mode, o.browser);
   if (o.only) plan.groups = plan.groups.filter((/** @type {any} */ g) => g.tag === o.only);
   if (!plan.groups.length) throw new Error(`--only ${o.only}: no group of the ${o.mode} plan has that tag`);
-  Object.assign(ENGINE_VERSIONS, { babylon: `@babylonjs/core ${pkgVersion('@babylonjs/core')}`, playcanvas: `playcanvas ${pkgVersion('playcanvas')}`, three: `three ${pkgVersion('three')}`, 'three-ours': `three.js ${pkgVersion('three')} + ours (webgl-clustered-lights/three)` });
+  Object.assign(ENGINE_VERSIONS, { babylon: `@babylonjs/core ${pkgVersion('@babylonjs/core')}`, playcanvas: `playcanvas ${pkgVersion('playcanvas')}`, 'playcanvas-isq': `playcanvas ${pkgVersion('playcanvas')} (LIGHTFALLOFF_INVERSESQUARED)`, three: `three ${pkgVersion('three')}`, 'three-ours': `three.js ${pkgVersion('three')} + ours (webgl-clustered-lights/three)` });
   let id = 0;
   for (const g of plan.groups) for (const c of g.cases) Object.assign(c, { id: id++, groupKey: g.key });
   const groups = plan.groups.map((g) => ({ ...g, cases: g.cases.filter((/** @type {any} */ c) => !c.skip) })).filter((g) => g.cases.length);

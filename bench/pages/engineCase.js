@@ -22,14 +22,14 @@ import { sceneDef } from './scene.js';
 
 /**
  * @param {any} cfg the case (method, scene, lights, width, height, eps)
- * @param {(canvas: HTMLCanvasElement, def: ReturnType<typeof sceneDef>) => Promise<EngineScene>} setup
+ * @param {(canvas: HTMLCanvasElement, def: ReturnType<typeof sceneDef>, cfg: any) => Promise<EngineScene>} setup
  * @param {boolean} comparable whether its image may be compared with the physical reference
  */
 export async function createEngine(cfg, setup, comparable) {
   const t0 = performance.now();
   const canvas = makeCanvas(cfg.width, cfg.height);
   const def = sceneDef(cfg.scene, cfg.lights, cfg.eps);
-  const s = await setup(canvas, def);
+  const s = await setup(canvas, def, cfg);
   const setupMs = performance.now() - t0;
   const f0 = performance.now();
   await s.ready();

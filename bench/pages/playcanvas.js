@@ -1,8 +1,9 @@
 // Bench page: PlayCanvas 2 clustered lighting, configured per docs/plaza.md: a 48 x 1 x 48 world
 // grid for this flat scene, up to 255 lights per cell, maxLights raised from its default 255
 // (PlayCanvas clamps it to MAX_TEXTURE_SIZE - 1 and ignores extra lights silently), shadows and
-// cookies off, omni lights with LIGHTFALLOFF_LINEAR, no tone mapping, no gamma. Its falloff
-// (1 - d/r) and unnormalised diffuse differ from ours, so its image is not compared.
+// cookies off, omni lights with LIGHTFALLOFF_LINEAR (method 'playcanvas') or
+// LIGHTFALLOFF_INVERSESQUARED (method 'playcanvas-isq', its physically based mode), no tone
+// mapping, no gamma. Its falloff and unnormalised diffuse differ from ours, so its image is not compared.
 
 import * as pc from 'playcanvas';
 import { createEngine } from './engineCase.js';
@@ -10,8 +11,9 @@ import { plazaBoxes } from './scene.js';
 
 const gamma = (/** @type {number} */ v) => v ** (1 / 2.2); // PlayCanvas linearises colours with pow 2.2
 
-/** @param {HTMLCanvasElement} canvas @param {any} def */
-async function setup(canvas, def) {
+/** @param {HTMLCanvasElement} canvas @param {any} def @param {any} cfg */
+async function setup(canvas, def, cfg) {
+  const falloff = cfg.method === 'playcanvas-isq' ? pc.LIGHTFALLOFF_INVERSESQUARED : pc.LIGHTFALLOFF_LINEAR;
   if (def.name !== 'plaza') throw new Error('the PlayCanvas page renders the plaza only');
   const app = new pc.Application(canvas, { graphicsDeviceOptions: { antialias: false, alpha: false, stencil: false, preserveDrawingBuffer: false, deviceTypes: ['webgl2'] } });
   app.setCanvasFillMode(pc.FILLMODE_NONE, canvas.width, canvas.height);
@@ -51,7 +53,7 @@ async function setup(canvas, def) {
     const e = new pc.Entity();
     e.addComponent('light', {
       type: 'omni', color: new pc.Color(gamma(l.color[0]), gamma(l.color[1]), gamma(l.color[2])), intensity: l.intensity,
-      range: l.range, falloffMode: pc.LIGHTFALLOFF_LINEAR, castShadows: false,
+      range: l.range, falloffMode: falloff, castShadows: false,
     });
     e.setPosition(l.position[0], l.position[1], l.position[2]);
     app.root.addChild(e);
@@ -70,7 +72,7 @@ async function setup(canvas, def) {
       const a = /** @type {any} */ (app.renderer).worldClustersAllocator?._allocated?.[0];
       return a ? a._usedLights.length - 1 : 0;
     },
-    config: { clusteredLightingEnabled: true, cells: [48, 1, 48], maxLightsPerCell: 255, maxLights: lighting.maxLights, falloff: 'LIGHTFALLOFF_LINEAR' },
+    config: { clusteredLightingEnabled: true, cells: [48, 1, 48], maxLightsPerCell: 255, maxLights: lighting.maxLights, falloff: falloff === pc.LIGHTFALLOFF_LINEAR ? 'LIGHTFALLOFF_LINEAR' : 'LIGHTFALLOFF_INVERSESQUARED' },
     dispose: () => app.destroy(),
   };
 }
