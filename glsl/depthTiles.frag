@@ -12,13 +12,11 @@
 #include "tiles"
 
 uniform highp sampler2D clDepth;  // the application's depth (red channel)
-uniform vec4 clDepthParams;       // cleared depth value, 1 = depth is z_ndc (clip control [0,1]), 0, 0
+uniform vec4 clDepthParams;       // cleared depth value, 1 = depth is z_ndc (clip control [0,1]), half a step of its precision, 0
 uniform int clDepthValid;         // 0: no depth this frame, every depth is possible
 
 layout(location = 0) out uvec4 clTileOut;
 
-// The depth buffer holds at least 16 bits; half a step each way keeps the reduction conservative.
-const float CL_DEPTH_EPS = 1.0 / 65536.0;
 
 // View depth of a depth-buffer value: z_ndc = (P22 z + P23) / -z  =>  d = P23 / (z_ndc + P22),
 // with P22, P23 of the projection in clProjZ.xy (grid.glsl). Values that map behind the eye or
@@ -49,7 +47,8 @@ void main() {
     for (int x = p0.x; x < p1.x; x++) {
       float z = texelFetch(clDepth, ivec2(x, y), 0).r;
       if (z == clDepthParams.x) { empty = true; continue; }
-      float a = clViewDepthOf(clamp(z - CL_DEPTH_EPS, 0.0, 1.0)), b = clViewDepthOf(clamp(z + CL_DEPTH_EPS, 0.0, 1.0));
+      // half a step of the depth buffer each way keeps the reduction conservative
+      float a = clViewDepthOf(clamp(z - clDepthParams.z, 0.0, 1.0)), b = clViewDepthOf(clamp(z + clDepthParams.z, 0.0, 1.0));
       lo = min(lo, min(a, b));
       hi = max(hi, max(a, b));
     }

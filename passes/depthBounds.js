@@ -9,7 +9,7 @@ import { applyFrame, frameLocations } from './frame.js';
 
 /**
  * The depth input of one frame, checked by src/frame.js.
- * @typedef {{texture: WebGLTexture, clearDepth: number, zeroToOne: boolean}} DepthInput
+ * @typedef {{texture: WebGLTexture, clearDepth: number, zeroToOne: boolean, bits: number}} DepthInput
  */
 
 /**
@@ -53,7 +53,9 @@ export function createDepthBoundsPass(gl, ctx) {
       gl.activeTexture(gl.TEXTURE0);
       gl.bindTexture(gl.TEXTURE_2D, depth ? depth.texture : null);
       gl.uniform1i(locs.clDepth, 0);
-      gl.uniform4f(locs.clDepthParams, depth ? depth.clearDepth : 1, depth && depth.zeroToOne ? 1 : 0, 0, 0);
+      // Half a step of the depth buffer each way, and at least 8 float32 ulps at 1: a fragment's
+      // depth rebuilt from its position differs from the rasterized one by a few ulps.
+      gl.uniform4f(locs.clDepthParams, depth ? depth.clearDepth : 1, depth && depth.zeroToOne ? 1 : 0, Math.max(2 ** -((depth ? depth.bits : 16) + 1), 2 ** -21), 0);
       gl.drawArrays(gl.TRIANGLES, 0, 3);
       gl.bindTexture(gl.TEXTURE_2D, null);
       gl.bindFramebuffer(gl.FRAMEBUFFER, null);

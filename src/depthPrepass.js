@@ -47,7 +47,7 @@ export function createDepthPrepass(gl, tracker) {
         gl.depthFunc(reversed ? gl.GREATER : gl.LESS);
         gl.colorMask(false, false, false, false);
         draw(gl);
-        return { texture: t.tex, clearDepth: reversed ? 0 : 1, zeroToOne: false };
+        return { texture: t.tex, clearDepth: reversed ? 0 : 1, zeroToOne: false, bits: 24 }; // DEPTH_COMPONENT24
       } finally {
         restoreState(gl, snap, tracker.released);
         gl.depthFunc(depthFunc);

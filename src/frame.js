@@ -15,8 +15,9 @@ import { makeGrid, nearFarFromProjection, projectionParams } from './reference/g
  * @property {ArrayLike<number>} projection perspective projection, column-major, clip w = -z_view
  * @property {number} [near]
  * @property {number} [far]
- * @property {{texture: WebGLTexture, clearDepth?: number, zeroToOne?: boolean} | null} [depth] the shaded
- *   viewport's depth (with depthCulling): its texture, the value it was cleared to, and whether it holds z_ndc in [0, 1]
+ * @property {{texture: WebGLTexture, clearDepth?: number, zeroToOne?: boolean, bits?: number} | null} [depth] the shaded
+ *   viewport's depth (with depthCulling): its texture, the value it was cleared to, whether it holds z_ndc in [0, 1], and
+ *   the bits its depth buffer holds (16 by default: the safe assumption; depthPrepass() says 24)
  */
 
 /**
@@ -44,10 +45,11 @@ export function checkCamera(camera, depthCulling) {
   }
   /** @type {any} */ let depth = null;
   if (c.depth !== undefined && c.depth !== null) {
-    depth = check.options('camera.depth', c.depth, { texture: undefined, clearDepth: 1, zeroToOne: false });
+    depth = check.options('camera.depth', c.depth, { texture: undefined, clearDepth: 1, zeroToOne: false, bits: 16 });
     if (!(depth.texture instanceof WebGLTexture)) throw new TypeError(`camera.depth.texture=${check.show(depth.texture)}, must be a WebGLTexture (depth of the shaded viewport)`);
     check.num('camera.depth.clearDepth', depth.clearDepth, 0, 1);
     check.bool('camera.depth.zeroToOne', depth.zeroToOne);
+    check.int('camera.depth.bits', depth.bits, 8, 32);
     if (depthCulling === 'off') throw new TypeError('camera.depth: this clustered lighting was created with depthCulling "off"; create it with "auto" (the default), "range" or "behind" to use the scene depth');
   }
   return { view, projection, near, far, depth };

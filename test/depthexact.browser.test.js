@@ -1,0 +1,172 @@
+// Depth-aware culling is as exact as the plain path wherever the plain path is exact, and never
+// walks more lights: far from the origin without setOrigin (the depth rebuilt from a float32
+// position and the depth buffer's disagree there), with an extreme near/far ratio, with an
+// infinite far plane, and with transparent surfaces the pre-pass did not see. A fragment outside
+// the depths its tile's lists serve walks the masks instead (glsl/clustered.glsl): the image
+// equals the brute-force loop in every case.
+import { describe, expect, test } from 'vitest';
+import * as twgl from 'twgl.js';
+import { mat4 } from 'gl-matrix';
+import { createClusteredLighting } from '../src/index.js';
+import { plazaLights, plazaMesh } from '../scenes/plaza.js';
+import { addWall, emptyMesh } from '../scenes/geometry.js';
+import { SCENE_VERT, createSceneRenderer } from '../scenes/renderer.js';
+import { compareImages, makeContext, renderPixels } from './helpers/gpu.js';
+
+const W = 96, H = 64;
+
+/** Lights each fragment walks (clBegin/clNext: the entries it fetches), into an R32F image. */
+const countFragment = (chunk) => `#version 300 es
+precision highp float;
+${chunk}
+in vec3 vPos;
+in vec3 vNormal;
+out vec4 outCount;
+void main() {
+  float n = 0.0;
+  for (ClCursor c = clBegin(gl_FragCoord.xy, vPos); clNext(c);) n += 1.0;
+  outCount = vec4(n, 0.0, 0.0, 1.0);
+}`;
+
+/** @param {WebGL2RenderingContext} gl @param {any} cl @param {any} mesh @param {ArrayLike<number>} viewProj */
+function walkedPerFragment(gl, cl, mesh, viewProj) {
+  gl.getExtension('EXT_color_buffer_float');
+  const p = twgl.createProgramInfo(gl, [SCENE_VERT, countFragment(cl.glsl)]);
+  const fbi = twgl.createFramebufferInfo(gl, [{ internalFormat: gl.RGBA32F, format: gl.RGBA, type: gl.FLOAT, minMag: gl.NEAREST }, { format: gl.DEPTH_STENCIL, attachmentPoint: gl.DEPTH_STENCIL_ATTACHMENT }], W, H);
+  const buffers = twgl.createBufferInfoFromArrays(gl, { position: mesh.position, normal: mesh.normal });
+  gl.clearColor(0, 0, 0, 0);
+  gl.enable(gl.DEPTH_TEST);
+  gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+  gl.useProgram(p.program);
+  twgl.setBuffersAndAttributes(gl, p, buffers);
+  cl.setUniforms(p);
+  twgl.setUniforms(p, { uViewProj: viewProj });
+  twgl.drawBufferInfo(gl, buffers);
+  const out = new Float32Array(W * H * 4);
+  gl.readPixels(0, 0, W, H, gl.RGBA, gl.FLOAT, out);
+  gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+  gl.disable(gl.DEPTH_TEST);
+  return out;
+}
+
+/**
+ * The plaza shifted by `offset` in x and z, seen from its usual camera shifted alike.
+ * @param {number} offset @param {{near?: number, far?: number, infinite?: boolean}} [o]
+ */
+function shiftedPlaza(offset, o = {}) {
+  const O = [offset, 0, offset];
+  const mesh = plazaMesh();
+  for (let i = 0; i < mesh.position.length; i += 3) { mesh.position[i] += O[0]; mesh.position[i + 2] += O[2]; }
+  const lights = plazaLights(1024).map((l) => ({ ...l, position: [l.position[0] + O[0], l.position[1], l.position[2] + O[2]] }));
+  const eye = [O[0], 12, O[2] + 40], target = [O[0], 0, O[2]];
+  const view = mat4.lookAt(new Float64Array(16), eye, target, [0, 1, 0]);
+  const near = o.near ?? 0.1, far = o.far ?? 200;
+  const projection = o.infinite ? mat4.perspective(new Float64Array(16), Math.PI / 3, W / H, near, Infinity) : mat4.perspective(new Float64Array(16), Math.PI / 3, W / H, near, far);
+  const viewProj = mat4.multiply(new Float64Array(16), projection, view);
+  return { mesh, lights, view, projection, viewProj, eye, near, far };
+}
+
+/**
+ * Render the scene with and without depth-aware culling (the module's pre-pass): both images, the
+ * brute-force image, and the lights walked per fragment in each.
+ * @param {ReturnType<typeof shiftedPlaza>} s @param {boolean} [infinite]
+ */
+function renderBoth(s, infinite = false) {
+  const { gl } = makeContext(W, H);
+  const camera = { view: s.view, projection: s.projection, ...(infinite ? { near: s.near, far: 150 } : {}) };
+  /** @param {'off' | 'auto'} depthCulling */
+  const make = (depthCulling) => {
+    const cl = createClusteredLighting(gl, { maxLights: 1024, tileSize: 8, slices: 16, depthCulling, checkErrors: true });
+    cl.setLights(s.lights);
+    cl.resize(W, H);
+    return cl;
+  };
+  const plain = make('off'), deep = make('auto');
+  const rp = createSceneRenderer(gl, plain, s.mesh), rd = createSceneRenderer(gl, deep, s.mesh);
+  plain.update(camera);
+  deep.update({ ...camera, depth: deep.depthPrepass(rd.drawDepth(s.viewProj)) });
+  const f = { viewProj: s.viewProj, eye: s.eye };
+  const images = { plain: renderPixels(gl, rp, { ...f, mode: 0 }), depth: renderPixels(gl, rd, { ...f, mode: 0 }), brute: renderPixels(gl, rd, { ...f, mode: 1 }) };
+  const walked = { plain: walkedPerFragment(gl, plain, s.mesh, s.viewProj), depth: walkedPerFragment(gl, deep, s.mesh, s.viewProj) };
+  expect(gl.getError()).toBe(gl.NO_ERROR);
+  return { gl, images, walked, plain, deep, dispose: () => { rp.dispose(); rd.dispose(); plain.dispose(); deep.dispose(); } };
+}
+
+/** Per fragment, lights walked with depth culling against without: how many fragments walk more. */
+function compareWalked(w) {
+  let more = 0, fragments = 0, sumPlain = 0, sumDepth = 0;
+  for (let p = 0; p < W * H; p++) {
+    if (w.plain[4 * p + 3] === 0) continue;
+    fragments++;
+    sumPlain += w.plain[4 * p]; sumDepth += w.depth[4 * p];
+    if (w.depth[4 * p] > w.plain[4 * p]) more++;
+  }
+  return { more, fragments, plain: sumPlain / fragments, depth: sumDepth / fragments };
+}
+
+describe('depth-aware culling far from the origin, without setOrigin', () => {
+  test.each([0, 1e5, 1e6])('world offset %d: the image equals brute force, as the plain path\'s does', (offset) => {
+    const r = renderBoth(shiftedPlaza(offset));
+    const plainVsBrute = compareImages(r.images.plain, r.images.brute), depthVsBrute = compareImages(r.images.depth, r.images.brute);
+    const w = compareWalked(r.walked);
+    console.log(`offset ${offset}: plain vs brute ${plainVsBrute.diffPixels} px, depth vs brute ${depthVsBrute.diffPixels} px, ` +
+      `lights walked per fragment ${w.plain.toFixed(2)} -> ${w.depth.toFixed(2)}, fragments walking more with depth ${w.more} of ${w.fragments}`);
+    expect(plainVsBrute.litFraction).toBeGreaterThan(0.1);
+    expect(depthVsBrute.diffPixels).toBe(plainVsBrute.diffPixels); // exact wherever the plain path is
+    expect(depthVsBrute.diffPixels).toBe(0);
+    r.dispose();
+  });
+});
+
+describe('depth-aware culling never walks more lights than the plain path', () => {
+  test.each([
+    ['near 0.1, far 200', {}],
+    ['near 1e-4, far 1e7', { near: 1e-4, far: 1e7 }],
+  ])('%s: no fragment walks more, and the image equals brute force', (_, o) => {
+    const r = renderBoth(shiftedPlaza(0, o));
+    const w = compareWalked(r.walked);
+    console.log(`${_}: lights walked per fragment ${w.plain.toFixed(2)} -> ${w.depth.toFixed(2)}, fragments walking more with depth ${w.more} of ${w.fragments}`);
+    expect(w.fragments).toBeGreaterThan(W * H * 0.5);
+    expect(w.more).toBe(0);
+    expect(w.depth).toBeLessThan(w.plain); // and shorter on average
+    expect(compareImages(r.images.depth, r.images.brute).diffPixels).toBe(0);
+    r.dispose();
+  });
+
+  test('infinite far plane: the slicing does not collapse, the lists get shorter, the image equals brute force', async () => {
+    const r = renderBoth(shiftedPlaza(0, { infinite: true }), true);
+    const w = compareWalked(r.walked);
+    const { tiles } = await r.deep.readDepthBounds();
+    const withGeometry = tiles.filter((t) => t.n > 0);
+    console.log(`infinite far: lights walked per fragment ${w.plain.toFixed(2)} -> ${w.depth.toFixed(2)}, fragments walking more ${w.more}; ` +
+      `${withGeometry.length} of ${tiles.length} tiles have clusters, depths ${Math.min(...withGeometry.map((t) => t.lo)).toFixed(2)}..${Math.max(...withGeometry.map((t) => t.hi)).toFixed(2)}`);
+    expect(withGeometry.length).toBeGreaterThan(tiles.length / 2);
+    for (const t of withGeometry) { expect(Number.isFinite(t.hi)).toBe(true); expect(t.hi).toBeLessThan(1000); }
+    expect(w.more).toBe(0);
+    expect(w.depth).toBeLessThan(w.plain);
+    expect(compareImages(r.images.depth, r.images.brute).diffPixels).toBe(0);
+    r.dispose();
+  });
+});
+
+test('transparent panes the pre-pass did not see: their fragments walk the masks, the image equals brute force', () => {
+  const s = shiftedPlaza(0);
+  const { gl } = makeContext(W, H);
+  const cl = createClusteredLighting(gl, { maxLights: 1024, tileSize: 8, slices: 16, checkErrors: true });
+  cl.setLights(s.lights);
+  cl.resize(W, H);
+  const glass = addWall(addWall(emptyMesh(), [0, 2, 24], 10, 4, [0, 0, 1]), [3, 1.5, 18], 6, 3, [0, 0, 1]);
+  const ro = createSceneRenderer(gl, cl, s.mesh), rg = createSceneRenderer(gl, cl, glass);
+  cl.update({ view: s.view, projection: s.projection, depth: cl.depthPrepass(ro.drawDepth(s.viewProj)) });
+  const draw = (/** @type {number} */ mode) => ({ draw: () => {
+    ro.draw({ viewProj: s.viewProj, eye: s.eye, mode });
+    gl.enable(gl.BLEND); gl.blendFunc(gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA); gl.depthMask(false);
+    rg.draw({ viewProj: s.viewProj, eye: s.eye, mode, alpha: 0.4, roughness: 0.1 });
+    gl.disable(gl.BLEND); gl.depthMask(true);
+  } });
+  const a = renderPixels(gl, draw(0), {}), b = renderPixels(gl, draw(1), {});
+  expect(compareImages(a, b).diffPixels).toBe(0);
+  expect(compareImages(a, b).litFraction).toBeGreaterThan(0.2);
+  expect(gl.getError()).toBe(gl.NO_ERROR);
+  ro.dispose(); rg.dispose(); cl.dispose();
+});
