@@ -168,7 +168,9 @@ export function computeLayout(p) {
   const recordsPerRow = Math.floor(Math.min(M, 4096) / texels);
   const recordHeight = Math.ceil(clusters / recordsPerRow);
   if (recordHeight > M) {
-    throw new RangeError(`cluster records: ${clusters} clusters need ${recordHeight} rows, more than MAX_TEXTURE_SIZE=${M}; ${advice}`);
+    // One record per cluster, of a size set by the capacity: neither maxLights nor the mask format changes it.
+    throw new RangeError(`cluster records: ${clusters} clusters need ${recordHeight} rows of ${recordsPerRow} records, more than MAX_TEXTURE_SIZE=${M}; ` +
+      'use a larger tileSize, fewer slices or a smaller maxLightsPerCluster');
   }
   return {
     tilesX, tilesY, slices: p.slices, clusters, bitsPerTexel, words, groups,

@@ -25,20 +25,26 @@ export function int(name, v, min, max) {
 }
 
 /**
- * Finite number in [min, max] (either bound may be open with the flags).
+ * Finite number in [min, max] (either bound may be open with the flags). An infinite bound is
+ * no bound: the message then says "> min" or "<= max", since Infinity itself is never allowed.
  * @param {string} name @param {unknown} v @param {number} min @param {number} max
  * @param {{minOpen?: boolean, maxOpen?: boolean}} [open]
  * @returns {number}
  */
 export function num(name, v, min = -Infinity, max = Infinity, open = {}) {
-  const lo = open.minOpen ? '(' : '[', hi = open.maxOpen ? ')' : ']';
   const ok = typeof v === 'number' && Number.isFinite(v) &&
     (open.minOpen ? v > min : v >= min) && (open.maxOpen ? v < max : v <= max);
-  if (!ok) {
-    const range = min === -Infinity && max === Infinity ? 'a finite number' : `a finite number in ${lo}${min}, ${max}${hi}`;
-    throw new RangeError(`${name}=${show(v)}, must be ${range}`);
-  }
+  if (!ok) throw new RangeError(`${name}=${show(v)}, must be ${allowedNumbers(min, max, open)}`);
   return v;
+}
+
+/** "a finite number > 0", "a finite number in [0, 1]": what num() allows, in words. @param {number} min @param {number} max @param {{minOpen?: boolean, maxOpen?: boolean}} open */
+function allowedNumbers(min, max, open) {
+  const lower = `${open.minOpen ? '>' : '>='} ${show(min)}`, upper = `${open.maxOpen ? '<' : '<='} ${show(max)}`;
+  if (min === -Infinity && max === Infinity) return 'a finite number';
+  if (max === Infinity) return `a finite number ${lower}`;
+  if (min === -Infinity) return `a finite number ${upper}`;
+  return `a finite number in ${open.minOpen ? '(' : '['}${show(min)}, ${show(max)}${open.maxOpen ? ')' : ']'}`;
 }
 
 /**

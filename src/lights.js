@@ -39,6 +39,8 @@ export function checkLight(i, spec) {
   for (let k = 0; k < 3; k++) check.num(`${at}.color[${k}]`, color[k], 0);
   const intensity = check.num(`${at}.intensity`, o.intensity, 0);
   if (o.range === undefined) throw new TypeError(`${at}.range is missing, must be a finite number > 0`);
+  // An infinite range would reach every cluster, and the bounds are float32: it is refused, by name.
+  if (o.range === Infinity) throw new RangeError(`${at}.range=Infinity, must be a finite number > 0 (a light is culled by its range; rangeForIntensity(intensity, eps) gives one)`);
   const range = check.num(`${at}.range`, o.range, 0, Infinity, { minOpen: true });
   let direction = [0, 0, 0], inner = 0, outer = 0;
   if (type === 'spot') {

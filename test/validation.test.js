@@ -12,8 +12,9 @@ describe('lights', () => {
     expect(checkLight(0, ok)).toMatchObject({ type: 'point', color: [1, 1, 1], intensity: 1, range: 3 });
   });
   test.each([
-    [{ ...ok, range: -1 }, /light 7.range=-1, must be a finite number in \(0, Infinity\]/],
+    [{ ...ok, range: -1 }, /light 7.range=-1, must be a finite number > 0$/],
     [{ ...ok, range: 0 }, /light 7.range=0/],
+    [{ ...ok, range: Infinity }, /^light 7.range=Infinity, must be a finite number > 0 \(a light is culled by its range; rangeForIntensity\(intensity, eps\) gives one\)$/],
     [{ position: [0, 0, 0] }, /light 7.range is missing/],
     [{ ...ok, position: [0, NaN, 0] }, /light 7.position\[1\]=NaN, must be a finite number/],
     [{ ...ok, position: [0, 0] }, /light 7.position=\[0, 0\], must be an array of 3 finite numbers/],
