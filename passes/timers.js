@@ -13,7 +13,7 @@ export function createPassTimers(gl, tracker, enabled) {
   /** @type {{frame: number, queries: Map<string, WebGLQuery>}[]} */ const pending = [];
   /** @type {WebGLQuery[]} */ const free = [];
   /** @type {Record<string, number> | null} */ let latest = null;
-  let frame = 0;
+  let frame = 0, skipped = 0;
   /** @type {Map<string, WebGLQuery> | null} */ let current = null;
 
   function poll() {
@@ -41,9 +41,15 @@ export function createPassTimers(gl, tracker, enabled) {
     get latest() { return latest; },
     /** Whether the timer extension is in use. */
     get available() { return !!ext; },
+    /** Frames left untimed because the application's own TIME_ELAPSED query was active. */
+    get skipped() { return skipped; },
     begin() {
       if (!ext) return;
       poll();
+      // WebGL allows one TIME_ELAPSED query at a time and none nests: when update() runs inside
+      // the application's own, this frame goes untimed rather than break it (the current query
+      // is tracked by the browser in-process: no GPU wait).
+      if (gl.getQuery(ext.TIME_ELAPSED_EXT, gl.CURRENT_QUERY)) { skipped++; return; }
       frame++;
       // A ring that fills up (results never arriving) drops its oldest frame rather than growing.
       if (pending.length >= RING) free.push(.../** @type {any} */ (pending.shift()).queries.values());
