@@ -2,6 +2,7 @@
 // samples (named once, here), and the two ways to bind them: twgl.setUniforms(programInfo,
 // cl.uniforms), or bindUniforms() for raw WebGL2.
 
+import { ShaderError } from '../gl/errors.js';
 import { preprocess } from '../gl/preprocess.js';
 import { applyFrame, frameLocations } from '../passes/frame.js';
 
@@ -74,4 +75,28 @@ export function bindChunkUniforms(gl, program, values, cache, firstUnit, texture
   }
   applyFrame(gl, locs, /** @type {any} */ (values));
   return unit;
+}
+
+/** The GLSL an application's own sources may #include (the rest is the chunk's inside). */
+const PUBLIC_INCLUDES = Object.freeze(['clustered']);
+
+/**
+ * An application's program sources, named `${name}.vert` and `${name}.frag`, after checking that
+ * they #include only the chunk: another name throws a ShaderError that names it, its line, and
+ * what may be included (the chunk's internal file names are not part of the API).
+ * @param {string} name @param {string} vertexSource @param {string} fragmentSource
+ * @returns {Record<string, string>}
+ */
+export function checkIncludes(name, vertexSource, fragmentSource) {
+  const own = { [`${name}.vert`]: vertexSource, [`${name}.frag`]: fragmentSource };
+  for (const [file, text] of Object.entries(own)) {
+    text.split('\n').forEach((line, i) => {
+      const m = /^\s*#include\s+"([^"]*)"\s*$/.exec(line);
+      if (!m || PUBLIC_INCLUDES.includes(m[1])) return;
+      const allowed = PUBLIC_INCLUDES.map((n) => `"${n}"`).join(', ');
+      throw new ShaderError(`${name}: #include "${m[1]}" in ${file}:${i + 1} is not a source of this library; what you can include: ${allowed} (the forward chunk)`,
+        { pass: name, file, log: `unknown #include "${m[1]}"`, source: `>>${String(i + 1).padStart(5)} ${file}:${i + 1} | ${line}` });
+    });
+  }
+  return own;
 }

@@ -1,28 +1,29 @@
 // createClusteredLighting: the public object and its lifetime. It builds the GPU pipeline and
-// the light store (and rebuilds them after a context loss), runs one frame per update() with no
-// readback and no wait (src/frame.js prepares it, passes/pipeline.js runs it), and hands the
-// forward shader its GLSL chunk and uniforms.
+// the light store (and rebuilds them after a context loss, then tells the application through
+// onRestored), runs one frame per update() with no readback and no wait (src/frame.js prepares
+// it, passes/pipeline.js runs it); the lights' members (src/lightSide.js) and the shader side's
+// (src/shaderSide.js: the GLSL chunk, its uniforms, programs) join the object it returns.
+// While the context is lost every call that would reach the GPU returns at once, and after
+// dispose() every member but dispose() throws a StateError.
 
-import * as twgl from 'twgl.js';
 import { StateError } from '../gl/errors.js';
-import { buildProgram } from '../gl/program.js';
 import { baseState, restoreState, saveState } from '../gl/state.js';
 import { createTracker } from '../gl/tracker.js';
 import { emptyFrameUniforms } from '../glsl/frameUniforms.js';
-import { sources } from '../glsl/manifest.js';
 import { computeLayout, memoryOf } from '../passes/layout.js';
 import { createPipeline } from '../passes/pipeline.js';
+import { checkBudget } from './budget.js';
 import * as check from './check.js';
-import { bindChunkUniforms, chunkSource, chunkTextures, chunkTextureValues } from './chunk.js';
-import { watchContext } from './contextLoss.js';
+import { createRestoreListeners, watchContext } from './contextLoss.js';
 import { cpuLists } from './cpuCulling.js';
 import { debugReadback } from './debugReadback.js';
 import { createDepthPrepass } from './depthPrepass.js';
-import { createForwardProgram } from './forwardProgram.js';
 import { checkCamera, prepareFrame, sameKey } from './frame.js';
+import { createLightSide } from './lightSide.js';
 import { createLightSource } from './lightSource.js';
 import { createLightStore } from './lightStore.js';
-import { parseOptions } from './options.js';
+import { MB, capacityBound, parseOptions } from './options.js';
+import { createShaderSide } from './shaderSide.js';
 import { viewLights } from './reference/culler.js';
 
 /** @typedef {import('./frame.js').Camera} Camera */
@@ -41,20 +42,19 @@ export function createClusteredLighting(gl, options) {
   if (!isWebGL2(gl)) {
     throw new TypeError(`gl=${check.show(gl)}, must be a WebGL2RenderingContext (WebGL1 has no transform feedback or integer textures)`);
   }
-  const maxTf = gl.getParameter(gl.MAX_TRANSFORM_FEEDBACK_INTERLEAVED_COMPONENTS);
-  const maxTex = gl.getParameter(gl.MAX_TEXTURE_SIZE);
-  const o = parseOptions(options, maxTf);
+  /** @type {number} */ const maxTf = gl.getParameter(gl.MAX_TRANSFORM_FEEDBACK_INTERLEAVED_COMPONENTS);
+  /** @type {number} */ const maxTex = gl.getParameter(gl.MAX_TEXTURE_SIZE);
+  /** @type {number} */ const maxVaryings = gl.getParameter(gl.MAX_VARYING_VECTORS);
+  const o = parseOptions(options, { maxTf, maxVaryings });
   const { maxLights, tileSize, slices, capacity, occupancy, depthCulling } = o;
   let culling = o.culling, lodPixels = o.lodPixels;
 
   const tracker = createTracker(gl);
   const uniforms = emptyFrameUniforms();
-  const programCache = new WeakMap();
   /** @type {ReturnType<typeof createPipeline>} */ let pipe;
   const store = createLightStore(gl, tracker, maxLights);
   const lights = createLightSource(gl, store, maxLights);
   const prepass = createDepthPrepass(gl, tracker);
-  const textureNames = chunkTextures(depthCulling !== 'off');
   /** @type {unknown} */ let restoreError = null;
   /** @type {import('../passes/layout.js').Layout | null} */ let layout = null;
   let size = [0, 0], disposed = false, frames = 0, lastCount = 0;
@@ -89,61 +89,45 @@ export function createClusteredLighting(gl, options) {
     return computeLayout({ width: w, height: h, tileSize, slices, maxLights, capacity, mask: pipe.mask, maxTextureSize: maxTex, maxTfComponents: maxTf });
   }
 
+  /** Every member but dispose() starts here: a disposed object, or one whose rebuild failed, throws. */
   function alive() {
     if (disposed) throw new StateError('this clustered lighting was disposed; create a new one');
     if (restoreError) throw restoreError;
   }
+  /** Calls that reach the GPU return at once while the context is lost (the browser keeps this flag in-process). */
+  const lost = () => gl.isContextLost();
+  /** The chunk's uniforms and textures exist only once update() has made a frame. @param {string} what */
+  function framed(what) {
+    if (!grid) throw new StateError(`${what}: call update() first (it makes the lists and uniforms the chunk reads)`);
+  }
 
   build();
+  const restoredListeners = createRestoreListeners();
   const unwatch = watchContext(gl, {
     lost() { tracker.forget(); lights.forget(); },
     restored() {
-      try { build(); } catch (e) { restoreError = e; }
+      try { build(); } catch (e) { restoreError = e; return; }
+      restoredListeners.call();
     },
   });
+  const lightSide = createLightSide(store, lights, { maxLights, culling: () => culling, alive, lost });
+  const shaders = createShaderSide(gl, { pipe: () => pipe, lights, uniforms, depthCulling: depthCulling !== 'off', features: () => features, alive, framed });
+  const readback = debugReadback(gl, tracker, () => ({ pipe, grid, layout, capacity, culling, frame: frames, lightCount: lastCount, cpuRecordWords }), alive);
 
   const api = {
     /** Mask format in use after the self-test: 'float' or 'rgba8'. */
-    get maskFormat() { return pipe.format; },
+    get maskFormat() { alive(); return pipe.format; },
     /** Light indices a cluster record holds; more lights in a cluster take the (exact, slower) mask walk. */
-    get capacity() { return capacity; },
-    /** Store capacity. */
-    get maxLights() { return maxLights; },
+    get capacity() { alive(); return capacity; },
     /** 'gpu' or 'cpu' (see the culling option). */
-    get culling() { return culling; },
-    /** Lights currently shaded (indices 0 .. lightCount-1). */
-    get lightCount() { return lights.count; },
-    set lightCount(n) { api.setLightCount(n); },
-
-    /** @param {number} n lights 0..n-1 are shaded */
-    setLightCount(n) { alive(); store.setCount(n); },
-
-    /**
-     * Set one light. Only changed lights are uploaded at the next update().
-     * @param {number} i index < maxLights @param {import('./lights.js').LightSpec} light
-     */
-    setLight(i, light) { alive(); store.set(check.int('light index', i, 0, maxLights - 1), [light]); },
-
-    /**
-     * Set lights start.. from an array and, when start is 0, make their number the light count.
-     * All are checked before any is written.
-     * @param {import('./lights.js').LightSpec[]} list @param {number} [start]
-     */
-    setLights(list, start = 0) {
-      alive();
-      store.set(start, list);
-      if (start === 0) store.setCount(list.length);
-    },
-
-    /** @param {number} i @returns {import('./lights.js').LightSpec | null} */
-    getLight(i) { return store.get(i); },
-
+    get culling() { alive(); return culling; },
     /**
      * Light level of detail: skip lights whose volume projects narrower than n pixels (0: off).
      * @param {number} n
      */
     setLodPixels(n) { alive(); lodPixels = check.int('lodPixels', n, 0, 4096); },
-    get lodPixels() { return lodPixels; },
+    /** Light level of detail in pixels (0: off); see setLodPixels(). */
+    get lodPixels() { alive(); return lodPixels; },
 
     /**
      * Switch between GPU culling and the CPU reference culler (the classic approach).
@@ -158,41 +142,22 @@ export function createClusteredLighting(gl, options) {
     },
 
     /**
-     * Lights that live on the GPU: a texture in the store layout (README "GPU lights"), or a
-     * buffer of LIGHT_FLOATS floats per light copied GPU-side into the store each update. null:
-     * back to the CPU store. No per-light CPU work happens in either case. A buffer must hold
-     * count lights (checked); a texture gets NEAREST min/mag filters set (texelFetch reads zeros
-     * from an incomplete texture). After a context loss, hand them over again.
-     * @param {{texture?: WebGLTexture, buffer?: WebGLBuffer, count: number} | null} src
-     */
-    useGpuLights(src) {
-      alive();
-      if (src !== null && culling === 'cpu') throw new StateError('useGpuLights: culling is "cpu", which needs the lights on the CPU; setCulling("gpu") first');
-      lights.use(src);
-    },
-
-    /**
-     * Subtract `origin` from every light position before it reaches the GPU (float32). Render
-     * your geometry relative to the same origin and pass the view matrix of the real camera.
-     * @param {ArrayLike<number>} origin
-     */
-    setOrigin(origin) { alive(); store.setOrigin(origin); },
-    get origin() { return store.origin; },
-
-    /**
      * Size of the viewport that will be shaded, in pixels (gl_FragCoord units). Cheap to call
-     * every frame: only a new size reallocates the grid-sized targets.
+     * every frame: only a new size reallocates the grid-sized targets. A size whose structures
+     * exceed MAX_TEXTURE_SIZE or memoryBudgetMB throws a RangeError and the old size stays.
+     * Ignored while the context is lost (the lost canvas reports a 0 x 0 drawing buffer).
      * @param {number} width @param {number} height
      */
     resize(width, height) {
       alive();
+      if (layout && size[0] === width && size[1] === height) return; // unchanged: nothing to do, no GL call
+      if (lost()) return;
       check.int('width', width, 1, maxTex);
       check.int('height', height, 1, maxTex);
-      if (layout && size[0] === width && size[1] === height) return; // unchanged: nothing to do
       const next = layoutFor(width, height); // throws before anything changes
+      checkBudget(next, pipe.mask, occupancy, o.memoryBudget, width, height);
       layout = next;
       size = [width, height];
-      if (gl.isContextLost()) return;
       const snap = saveState(gl, o.preserveAll);
       try {
         stale = true;
@@ -205,35 +170,42 @@ export function createClusteredLighting(gl, options) {
     /**
      * Build this frame's cluster lists on the GPU. No readback, no wait. When nothing changed
      * since the last frame (camera, grid, lights, mode; CPU-side lights only) no pass runs and
-     * no GL call is made: the lists of the last frame stay in use.
+     * no GL call is made: the lists of the last frame stay in use. Does nothing and throws nothing
+     * while the context is lost (a camera made from the lost canvas's 0 x 0 size is not checked).
      * @param {Camera} camera
      */
     update(camera) {
       alive();
-      const cam = checkCamera(camera, depthCulling);
-      if (!layout) {
-        if (!(gl.drawingBufferWidth > 0 && gl.drawingBufferHeight > 0)) {
-          throw new RangeError(`update: no resize() yet and the drawing buffer is ${gl.drawingBufferWidth}x${gl.drawingBufferHeight} ` +
-            '(a zero-size canvas): call resize(width, height) with the size you shade, each at least 1');
-        }
-        api.resize(gl.drawingBufferWidth, gl.drawingBufferHeight);
-      }
       const count = lights.count;
-      const p = prepareFrame({
-        camera: cam, size, layout: /** @type {import('../passes/layout.js').Layout} */ (layout), tileSize, slices, sliceNear: o.sliceNear,
-        lodPixels, origin: store.origin, count, spots: lights.spots, capacity, cpu: culling === 'cpu', uniforms,
-      });
+      /** @type {ReturnType<typeof prepareFrame>} */ let p;
+      try { // checks and CPU preparation: while the context is lost a failure here is ignored
+        const cam = checkCamera(camera, depthCulling);
+        if (!layout) {
+          if (!(gl.drawingBufferWidth > 0 && gl.drawingBufferHeight > 0)) {
+            throw new RangeError(`update: no resize() yet and the drawing buffer is ${gl.drawingBufferWidth}x${gl.drawingBufferHeight} ` +
+              '(a zero-size canvas): call resize(width, height) with the size you shade, each at least 1');
+          }
+          api.resize(gl.drawingBufferWidth, gl.drawingBufferHeight);
+        }
+        p = prepareFrame({
+          camera: cam, size, layout: /** @type {import('../passes/layout.js').Layout} */ (layout), tileSize, slices, sliceNear: o.sliceNear,
+          lodPixels, origin: store.origin, count, spots: lights.spots, capacity, cpu: culling === 'cpu', uniforms,
+        });
+      } catch (e) {
+        if (lost()) return;
+        throw e;
+      }
       features = p.features;
       grid = p.grid;
       lastCount = count;
       frames++;
       // GPU-resident lights and a depth texture may have changed without us knowing: they always run.
-      if (!stale && !lights.changed && !cam.depth && sameKey(lastKey, p.key)) {
+      if (!stale && !lights.changed && !p.frame.depth && sameKey(lastKey, p.key)) {
         skipped++;
         return;
       }
+      if (lost()) return; // nothing reaches the GPU; restore rebuilds everything and runs the next frame
       lastKey = null;
-      if (gl.isContextLost()) return;
       const snap = saveState(gl, o.preserveAll);
       try {
         baseState(gl);
@@ -256,113 +228,76 @@ export function createClusteredLighting(gl, options) {
 
     /**
      * GPU milliseconds per pass of a recent frame ({frame, upload, lightBounds, lightRaster,
-     * occupancy, compact, total}), or null: gpuTimers off, no timer extension, or no result yet.
+     * occupancy, compact, total}, and depthBounds with depth culling), or null: gpuTimers off, no
+     * timer extension, or no result yet. Frames that update() ran inside the application's own
+     * TIME_ELAPSED query are not timed (info.gpuTimersSkipped counts them).
+     * @returns {Readonly<Record<string, number>> | null}
      */
-    get gpuTimes() { return pipe.timers.latest; },
+    get gpuTimes() { alive(); return pipe.timers.latest; },
 
     /**
-     * Uniform values of the forward chunk, ready for twgl.setUniforms(programInfo, cl.uniforms).
-     * Valid after update(); read it again after every update() (textures change on resize).
+     * Call `listener()` each time the WebGL context comes back after a loss, once the module has
+     * rebuilt every GL object of its own: rebuild yours there (programs, buffers, textures, GPU
+     * lights; the lost ones are gone for good), then draw as before. If the module's own rebuild
+     * fails, listeners are not called and every later call throws that error.
+     * @param {() => void} listener @returns {() => void} removes the listener
      */
-    get uniforms() {
-      return { ...uniforms, ...chunkTextureValues(textureNames, pipe, lights.texture()) };
-    },
+    onRestored(listener) { alive(); return restoredListeners.add(listener); },
 
-    /**
-     * With twgl.js: set the chunk's uniforms and textures on a twgl ProgramInfo (program in use).
-     * @param {twgl.ProgramInfo} programInfo
-     */
-    setUniforms(programInfo) { alive(); twgl.setUniforms(programInfo, api.uniforms); },
-
-    /**
-     * Without twgl: bind the chunk's textures (textureUniforms, in that order) to units
-     * firstUnit.. and set its uniforms on the program in use. Returns the next free unit.
-     * @param {WebGLProgram} program @param {number} [firstUnit]
-     */
-    bindUniforms(program, firstUnit = 0) {
-      alive();
-      return bindChunkUniforms(gl, program, api.uniforms, programCache, firstUnit, textureNames);
-    },
-
-    /** GLSL ES 3.00 forward chunk for this configuration (paste after #version and precision). */
-    get glsl() { return chunkSource(sources, pipe.defines); },
-
-    /** Names of the chunk's sampler uniforms (for applications that assign units themselves). */
-    textureUniforms: textureNames,
-
-    ...debugReadback(gl, tracker, () => ({ pipe, grid, layout, capacity, culling, frame: frames, lightCount: lastCount, cpuRecordWords }), alive),
+    /** This frame's cluster records: counts, index lists (up to capacity) and statistics. Async, never stalls. */
+    readClusters: readback.readClusters,
+    /** This frame's light bounds (view-space sphere, tile rectangle, slice range per light). Async. */
+    readBounds: readback.readBounds,
+    /** Depth-aware culling: per-tile depth ranges and the slicing the GPU chose. Async. */
+    readDepthBounds: readback.readDepthBounds,
 
     /**
      * Run a depth pre-pass into the module's own depth texture (the shaded viewport's size):
      * clears it, turns on depth testing with colour writes off, calls draw(gl) for you to draw
      * your opaque geometry (a depth-only program is cheapest), restores your state, and returns
      * what update() takes as camera.depth. reversed: clear to 0 and keep the nearer GREATER depth.
+     * While the context is lost it draws nothing and returns null (update() then does nothing either).
      * @param {(gl: WebGL2RenderingContext) => void} draw @param {{reversed?: boolean}} [opt]
+     * @returns {import('../passes/depthBounds.js').DepthInput | null}
      */
     depthPrepass(draw, opt) {
       alive();
+      if (lost()) return null;
       if (!layout) throw new StateError('depthPrepass: call resize(width, height) first');
       return prepass.run(size[0], size[1], draw, check.options('depthPrepass', opt, { reversed: false }).reversed);
     },
 
-    /**
-     * Compile and link an application program whose sources may `#include "clustered"` (the
-     * forward chunk, with this configuration's defines) instead of pasting cl.glsl. Errors throw
-     * ShaderError naming `name`, the file (yours or the chunk's) and the numbered source at the
-     * failing line. The program is yours: dispose() does not delete it.
-     * @param {string} vertexSource @param {string} fragmentSource @param {{name?: string}} [opt]
-     * @returns {WebGLProgram}
-     */
-    createProgram(vertexSource, fragmentSource, opt) {
-      alive();
-      const { name } = check.options('createProgram', opt, { name: 'forward' });
-      const own = { [`${name}.vert`]: String(vertexSource), [`${name}.frag`]: String(fragmentSource) };
-      return buildProgram(gl, createTracker(gl), { pass: name, vert: `${name}.vert`, frag: `${name}.frag`, sources: { ...sources, ...own }, defines: pipe.defines });
-    },
+    /** True while the WebGL context is lost: calls that reach the GPU do nothing then; see onRestored(). */
+    get contextLost() { alive(); return lost(); },
 
-    /**
-     * Your forward program in variants picked per frame: `.program` (or `.programInfo` for twgl)
-     * is the leanest build that is right for the last update(): no spot code when no light is a
-     * spot, no overflow mask walk when lightCount <= capacity. Other variants compile without
-     * waiting where KHR_parallel_shader_compile exists; the general build serves meanwhile.
-     * Sources may `#include "clustered"`. dispose() on the returned object deletes its programs.
-     * @param {string} vertexSource @param {string} fragmentSource @param {{name?: string}} [opt]
-     */
-    createForwardProgram(vertexSource, fragmentSource, opt) {
-      alive();
-      const { name } = check.options('createForwardProgram', opt, { name: 'forward' });
-      return createForwardProgram(gl, { name, vs: String(vertexSource), fs: String(fragmentSource), sources, defines: pipe.defines, features: () => features });
-    },
-
-    /** What the last frame's scene needs: {spots, overflow} (the forward variant's switches). */
-    get features() { return { ...features }; },
-
-    /** True while the WebGL context is lost; update() does nothing then, and everything is rebuilt on restore. */
-    get contextLost() { return gl.isContextLost(); },
-
-    /** What was chosen and what it costs. */
+    /** What was chosen and what it costs: bytes of every GPU structure, device limits, live GL objects. */
     get info() {
+      alive();
       return {
         maskFormat: pipe.format, selfTest: { ...pipe.selfTest }, capacity, maxLights, occupancy, culling,
-        gpuTimers: pipe.timers.available, framesSkipped: skipped,
+        gpuTimers: pipe.timers.available, gpuTimersSkipped: pipe.timers.skipped, framesSkipped: skipped,
         grid: layout ? { tilesX: layout.tilesX, tilesY: layout.tilesY, slices, tileSize, clusters: layout.clusters } : null,
         memory: layout ? memoryOf(layout, pipe.mask, occupancy) : null,
-        limits: { MAX_TEXTURE_SIZE: maxTex, MAX_TRANSFORM_FEEDBACK_INTERLEAVED_COMPONENTS: maxTf },
+        memoryBudgetMB: o.memoryBudget / MB,
+        limits: {
+          MAX_TEXTURE_SIZE: maxTex, MAX_TRANSFORM_FEEDBACK_INTERLEAVED_COMPONENTS: maxTf, MAX_VARYING_VECTORS: maxVaryings,
+          maxLightsPerCluster: capacityBound({ maxTf, maxVaryings }),
+        },
         liveObjects: tracker.live(),
       };
     },
 
-    /** The packed CPU copy of the store (LIGHT_FLOATS floats per light), for references and tests. */
-    get packedLights() { return store.data; },
-
-    /** Delete every GL object this created. Idempotent. */
+    /** Delete every GL object this created. Idempotent; afterwards every other member throws StateError. */
     dispose() {
       if (disposed) return;
       disposed = true;
       unwatch();
+      restoredListeners.clear();
       tracker.disposeAll();
     },
   };
 
-  return api;
+  // The lights' and the shader side's members join the object as they are (getters stay getters).
+  const all = Object.defineProperties(api, { ...Object.getOwnPropertyDescriptors(lightSide), ...Object.getOwnPropertyDescriptors(shaders) });
+  return /** @type {typeof api & import('./lightSide.js').LightSide & import('./shaderSide.js').ShaderSide} */ (all);
 }

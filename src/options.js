@@ -11,8 +11,9 @@ import { MAX_LIGHTS, maxCapacity } from '../passes/layout.js';
  * @property {number} [tileSize] tile edge in pixels, 1..4096 (default 32)
  * @property {number} [slices] depth slices, 1..1024 (default 24)
  * @property {number | null} [sliceNear] view depth where slice 0 ends; null: far/500 clamped to [near, 1000*near] (default null)
- * @property {number} [maxLightsPerCluster] record capacity, 1..(2*MAX_TRANSFORM_FEEDBACK_INTERLEAVED_COMPONENTS-2): 126 on
- *   every WebGL2 device (default 126).
+ * @property {number} [maxLightsPerCluster] record capacity, 1..`info.limits.maxLightsPerCluster`: the bound depends on the
+ *   device (a record is written as one transform feedback output per 8 indices, so it must fit
+ *   MAX_TRANSFORM_FEEDBACK_INTERLEAVED_COMPONENTS and MAX_VARYING_VECTORS; 238 in SwiftShader) (default 126).
  *   A cluster with more lights is still shaded with all of them (slower mask walk).
  * @property {'auto' | 'rgba8' | 'float'} [maskFormat] 'auto' picks float if its self-test passes, else rgba8 (default 'auto')
  * @property {boolean} [occupancy] build per-word occupancy so loops skip empty mask words (default true)
@@ -32,18 +33,27 @@ import { MAX_LIGHTS, maxCapacity } from '../passes/layout.js';
  *   'all' reads and restores those too, at that cost (default 'bindings')
  * @property {'gpu' | 'cpu'} [culling] 'gpu': the passes build the lists; 'cpu': the float64 reference culler
  *   builds them on the CPU and uploads them (the classic approach, for comparison; same shading) (default 'gpu')
+ * @property {number} [memoryBudgetMB] the most GPU memory (MB of 2^20 bytes, `info.memory.total`) the module's structures
+ *   may take: a resize() above it throws a RangeError that names the cost and the old size stays in use. > 0, or
+ *   Infinity for no budget (default 256)
  */
 
-/** @type {Required<ClusteredLightingOptions>} */
+/** Every option and its default (frozen). @type {Readonly<Required<ClusteredLightingOptions>>} */
 export const DEFAULT_OPTIONS = Object.freeze({
   maxLights: 1024, tileSize: 32, slices: 24, sliceNear: null, maxLightsPerCluster: 126, maskFormat: 'auto', occupancy: true, checkErrors: false, gpuTimers: false, depthCulling: 'off', lodPixels: 0, preserveState: 'bindings', culling: 'gpu',
+  memoryBudgetMB: 256,
 });
 
 /**
- * Check user options against DEFAULT_OPTIONS and the device's transform feedback limit.
- * @param {ClusteredLightingOptions | undefined} options @param {number} maxTf MAX_TRANSFORM_FEEDBACK_INTERLEAVED_COMPONENTS
+ * The device limits the options are checked against.
+ * @typedef {{maxTf: number, maxVaryings: number}} DeviceLimits MAX_TRANSFORM_FEEDBACK_INTERLEAVED_COMPONENTS, MAX_VARYING_VECTORS
  */
-export function parseOptions(options, maxTf) {
+
+/**
+ * Check user options against DEFAULT_OPTIONS and the device's limits.
+ * @param {ClusteredLightingOptions | undefined} options @param {DeviceLimits} limits
+ */
+export function parseOptions(options, limits) {
   const o = check.options('createClusteredLighting', options, DEFAULT_OPTIONS);
   if (o.sliceNear !== null) check.num('sliceNear', o.sliceNear, 0, Infinity, { minOpen: true });
   return {
@@ -51,7 +61,7 @@ export function parseOptions(options, maxTf) {
     tileSize: check.int('tileSize', o.tileSize, 1, 4096),
     slices: check.int('slices', o.slices, 1, 1024),
     sliceNear: o.sliceNear,
-    capacity: check.int('maxLightsPerCluster', o.maxLightsPerCluster, 1, maxCapacity(maxTf)),
+    capacity: capacityOption(o.maxLightsPerCluster, limits),
     maskFormat: check.oneOf('maskFormat', o.maskFormat, /** @type {const} */ (['auto', 'rgba8', 'float'])),
     occupancy: check.bool('occupancy', o.occupancy),
     checkErrors: check.bool('checkErrors', o.checkErrors),
@@ -60,5 +70,39 @@ export function parseOptions(options, maxTf) {
     lodPixels: check.int('lodPixels', o.lodPixels, 0, 4096),
     preserveAll: check.oneOf('preserveState', o.preserveState, /** @type {const} */ (['bindings', 'all'])) === 'all',
     depthCulling: check.oneOf('depthCulling', o.depthCulling, /** @type {const} */ (['off', 'behind', 'range'])),
+    memoryBudget: budgetOption(o.memoryBudgetMB) * MB,
   };
+}
+
+/** Bytes in the MB of memoryBudgetMB and of the memory messages. */
+export const MB = 2 ** 20;
+
+/** memoryBudgetMB: a number > 0, Infinity included (no budget). @param {unknown} v */
+function budgetOption(v) {
+  if (typeof v !== 'number' || !(v > 0)) throw new RangeError(`memoryBudgetMB=${check.show(v)}, must be a number > 0 (Infinity: no budget)`);
+  return v;
+}
+
+/**
+ * The largest maxLightsPerCluster a device can build. The compact pass writes a record as one
+ * uvec4 output per record texel, all captured by transform feedback: they must fit the
+ * interleaved components, and the vertex outputs, which drivers pack into MAX_VARYING_VECTORS
+ * slots with one more taken by gl_PointSize (measured in SwiftShader: 31 slots hold 30 texels).
+ * @param {DeviceLimits} limits
+ */
+export function capacityBound(limits) {
+  return maxCapacity(Math.min(limits.maxTf, 4 * (limits.maxVaryings - 1)));
+}
+
+/**
+ * maxLightsPerCluster: its bound is the device's, so the message says where it comes from.
+ * @param {unknown} v @param {DeviceLimits} limits
+ */
+function capacityOption(v, limits) {
+  const max = capacityBound(limits);
+  if (typeof v !== 'number' || !Number.isInteger(v) || v < 1 || v > max) {
+    throw new RangeError(`maxLightsPerCluster=${check.show(v)}, must be an integer in 1..${max} (this device: ` +
+      `MAX_TRANSFORM_FEEDBACK_INTERLEAVED_COMPONENTS=${limits.maxTf}, MAX_VARYING_VECTORS=${limits.maxVaryings}; info.limits.maxLightsPerCluster)`);
+  }
+  return v;
 }
