@@ -6,3 +6,4 @@ export { DEFAULT_OPTIONS } from './options.js';
 export { ShaderError, CapabilityError, StateError } from '../gl/errors.js';
 export { rangeForIntensity, packLights } from './lights.js';
 export { LIGHT_FLOATS, LIGHT_TEXELS, LIGHTS_PER_ROW, MAX_LIGHTS, POINT_MARK } from '../passes/layout.js';
+export * from './types.js';

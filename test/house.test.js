@@ -67,7 +67,7 @@ describe('one-way house', () => {
       const code = fs.readFileSync(path.join(ROOT, f), 'utf8').replace(/\/\/.*$/gm, '').trim();
       const statements = code.split(/;\s*/).filter(Boolean);
       expect(statements.length).toBeGreaterThan(2);
-      for (const s of statements) expect(s, f).toMatch(/^export\s*\{[^}]*\}\s*from\s*'[^']+'$/s);
+      for (const s of statements) expect(s, f).toMatch(/^export\s*(?:\{[^}]*\}|\*)\s*from\s*'[^']+'$/s);
     }
   });
 

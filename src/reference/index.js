@@ -10,3 +10,4 @@ export { axisSlopeBounds, lightBounds, spotSphere, tileCone, sphereMeetsCone, li
 export { viewLights, referenceCull, compareLists, tileDepthRange } from './culler.js';
 export { shadeLight64, shadeAll64 } from './shading.js';
 export { checkLight } from '../lights.js';
+export * from './types.js';
