@@ -32,13 +32,15 @@ export function showFatal(title, e) {
 }
 
 let noticeTimer = 0;
+/** Notices shown at once: a URL with many wrong values gets each one said (the oldest go beyond this). */
+const MAX_NOTICES = 12;
 /** A passing message (a setting that was undone, a bad URL value). @param {string} msg */
 export function showNotice(msg) {
   const el = /** @type {HTMLElement} */ (document.getElementById('notice'));
   const line = document.createElement('div');
   line.textContent = msg;
   el.append(line);
-  while (el.childElementCount > 4) el.firstElementChild?.remove();
+  while (el.childElementCount > MAX_NOTICES) el.firstElementChild?.remove();
   el.style.display = 'block';
   clearTimeout(noticeTimer);
   noticeTimer = window.setTimeout(() => { el.style.display = 'none'; el.innerHTML = ''; }, 12000);

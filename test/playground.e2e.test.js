@@ -15,9 +15,9 @@ const chromiumArgs = ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsaf
 /** @type {string} */ let base;
 /** @type {string[]} */ const problems = []; // console errors and uncaught page errors, from every page
 
-/** @param {string} query @param {{init?: string}} [o] */
+/** @param {string} query @param {{init?: string, viewport?: {width: number, height: number}}} [o] */
 async function open(query, o = {}) {
-  const page = await browser.newPage({ viewport: { width: W, height: H } });
+  const page = await browser.newPage({ viewport: o.viewport ?? { width: W, height: H } });
   page.on('console', (m) => { if (m.type() === 'error') problems.push(`${query}: console.error ${m.text()}`); });
   page.on('pageerror', (e) => problems.push(`${query}: page error ${e.message}`));
   if (o.init) await page.addInitScript(o.init);
@@ -239,6 +239,31 @@ describe('playground', () => {
     expect(notices).toMatch(/lights="many" must be a whole number from 1 to 65536; using 2048/);
     expect(notices).toMatch(/"lights2" is not a playground setting/);
     expect(await page.locator('#notice').isVisible()).toBe(true);
+    await page.close();
+  }, 60_000);
+
+  test('every notice and the context-lost screen are readable: on top of the controls panel, none dropped', async () => {
+    // A wide window opens the panel at the right, full height: the notices used to sit under it, and only 4 were kept.
+    const bad = '&lights=many&tile=0&slices=lots&mask=r32&fov=500&exposure=-1&nonsense=1';
+    const page = await open(`?frames=1&res=1${bad}`, { viewport: { width: 900, height: 560 } });
+    const notices = await page.evaluate(() => /** @type {any} */ (window).__playground.notices);
+    expect(notices.length).toBe(7);
+    expect(await page.locator('.lil-gui.lil-root').evaluate((el) => !el.classList.contains('lil-closed') && el.getBoundingClientRect().height > 300)).toBe(true);
+    /** Is every box of `selector` visible, inside the window, and the topmost element at its centre? @param {string} selector */
+    const readable = (selector) => page.evaluate((sel) => [...document.querySelectorAll(sel)].map((el) => {
+      const r = el.getBoundingClientRect(), x = r.left + r.width / 2, y = r.top + r.height / 2;
+      const top = document.elementFromPoint(x, y);
+      return { text: (el.textContent || '').slice(0, 40), inside: r.width > 0 && r.left >= 0 && r.top >= 0 && r.right <= innerWidth && r.bottom <= innerHeight, topmost: !!top && el.contains(top) };
+    }), selector);
+    const lines = await readable('#notice > div');
+    expect(lines.map((l) => l.text)).toEqual(notices.map((n) => n.slice(0, 40)));
+    expect(lines.filter((l) => !l.inside || !l.topmost)).toEqual([]);
+    // the context-lost screen covers everything, the panel included
+    await page.evaluate(() => /** @type {HTMLCanvasElement} */ (document.getElementById('view')).getContext('webgl2')?.getExtension('WEBGL_lose_context')?.loseContext());
+    await page.waitForFunction(() => /The WebGL context was lost/.test(document.getElementById('error')?.textContent || ''), null, { timeout: 10_000 });
+    const screen = await readable('#error h2, #error p');
+    expect(screen.length).toBeGreaterThanOrEqual(2);
+    expect(screen.filter((l) => !l.inside || !l.topmost)).toEqual([]);
     await page.close();
   }, 60_000);
 
