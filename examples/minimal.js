@@ -36,10 +36,18 @@ void main() {
   outColor = vec4(clShade(s), 1.0); // the lights of this fragment's cluster
 }`;
 
-const programInfo = twgl.createProgramInfo(gl, [vs, fs]);
-const plane = twgl.createBufferInfoFromArrays(gl, {
-  position: [-20, 0, -20, -20, 0, 20, 20, 0, 20, -20, 0, -20, 20, 0, 20, 20, 0, -20],
-});
+// Your own GL objects. A lost context takes them with it: cl rebuilds its own, then calls
+// onRestored, where you rebuild yours. While the context is lost, cl's calls that reach the
+// GPU do nothing and throw nothing, so the frame loop below needs no check.
+let programInfo, plane;
+function createObjects() {
+  programInfo = twgl.createProgramInfo(gl, [vs, fs]);
+  plane = twgl.createBufferInfoFromArrays(gl, {
+    position: [-20, 0, -20, -20, 0, 20, 20, 0, 20, -20, 0, -20, 20, 0, 20, 20, 0, -20],
+  });
+}
+createObjects();
+cl.onRestored(createObjects);
 
 const eye = [0, 15, 25];
 const view = mat4.lookAt(mat4.create(), eye, [0, 0, 0], [0, 1, 0]);
