@@ -54,11 +54,9 @@ export function addBox(m, c, s) {
 
 /** World-space position and normal in, vPos / vNormal out. Invariant: a depth pre-pass with it matches exactly. */
 export const SCENE_VS = `#version 300 es
-in vec3 position;
-in vec3 normal;
+in vec3 position, normal; // world space
 uniform mat4 uViewProj;
-out vec3 vPos;
-out vec3 vNormal;
+out vec3 vPos, vNormal;
 invariant gl_Position;
 void main() { vPos = position; vNormal = normal; gl_Position = uViewProj * vec4(position, 1.0); }`;
 

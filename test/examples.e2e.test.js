@@ -4,28 +4,14 @@
 // gl.getError() at 0, and survives a context loss (lit again after the restore, no error).
 import fs from 'node:fs';
 import { afterAll, beforeAll, describe, expect, test } from 'vitest';
-import { createServer } from 'vite';
-import { chromium } from 'playwright-core';
-import { chromiumArgs } from './engines/drivers/chromiumArgs.js';
-import { WATCH_GL, frames, lastFrame, watchProblems } from './helpers/pages.js';
+import { WATCH_GL, devServerAndChromium, frames, lastFrame, watchProblems } from './helpers/pages.js';
 
 const EXAMPLES = fs.readdirSync('examples').filter((f) => f.endsWith('.html') && f !== 'index.html').map((f) => f.slice(0, -5)).sort();
 const W = 200, H = 150;
-/** @type {import('vite').ViteDevServer} */ let server;
-/** @type {import('playwright-core').Browser} */ let browser;
-/** @type {string} */ let base;
+/** @type {Awaited<ReturnType<typeof devServerAndChromium>>} */ let env;
 
-beforeAll(async () => {
-  server = await createServer({ configFile: 'examples/vite.config.js', server: { port: 0, hmr: false, watch: null }, logLevel: 'warn', clearScreen: false });
-  await server.listen();
-  base = /** @type {string} */ (server.resolvedUrls?.local[0]);
-  browser = await chromium.launch({ executablePath: process.env.CHROMIUM_PATH || '/usr/bin/chromium', args: chromiumArgs, headless: true });
-}, 60_000);
-
-afterAll(async () => {
-  await browser?.close();
-  await server?.close();
-});
+beforeAll(async () => { env = await devServerAndChromium('examples/vite.config.js'); }, 60_000);
+afterAll(() => env?.close());
 
 describe('examples', () => {
   test('there are the README\'s five, and the index and the README name each one', () => {
@@ -38,10 +24,10 @@ describe('examples', () => {
   });
 
   test.each(EXAMPLES)('%s renders a lit image with no error, and again after a context loss', async (name) => {
-    const page = await browser.newPage({ viewport: { width: W, height: H } });
+    const page = await env.browser.newPage({ viewport: { width: W, height: H } });
     const problems = watchProblems(page);
     await page.addInitScript(WATCH_GL);
-    await page.goto(`${base}${name}.html`);
+    await page.goto(`${env.base}${name}.html`);
     await page.waitForFunction(() => /** @type {any} */ (window).__gl, null, { timeout: 60_000 });
     await frames(page, 4);
     const first = await lastFrame(page, 12);

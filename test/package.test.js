@@ -12,10 +12,8 @@ import os from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { afterAll, beforeAll, describe, expect, test } from 'vitest';
-import { chromium } from 'playwright-core';
-import { chromiumArgs } from './engines/drivers/chromiumArgs.js';
 import { serve } from './engines/server.mjs';
-import { WATCH_GL, frames, lastFrame, watchProblems } from './helpers/pages.js';
+import { WATCH_GL, frames, lastFrame, launchChromium, watchProblems } from './helpers/pages.js';
 
 const ROOT = fileURLToPath(new URL('..', import.meta.url));
 const PKG = JSON.parse(fs.readFileSync(path.join(ROOT, 'package.json'), 'utf8'));
@@ -113,7 +111,7 @@ describe('the packed package', () => {
       fs.writeFileSync(path.join(app, 'index.html'), html[1]);
       fs.copyFileSync(path.join(ROOT, 'examples/minimal.js'), path.join(app, 'main.js')); // the README example (test/readme.browser.test.js)
       server = await serve(app);
-      browser = await chromium.launch({ executablePath: process.env.CHROMIUM_PATH || '/usr/bin/chromium', args: chromiumArgs, headless: true });
+      browser = await launchChromium();
     }, 60_000);
     afterAll(async () => { await browser?.close(); await server?.close(); });
 

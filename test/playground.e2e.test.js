@@ -4,24 +4,19 @@
 // are read back through the page's test hook (window.__playground), which draws a frame and
 // reads the drawing buffer in the same task. Every GL path ends with gl.getError() === 0.
 import { afterAll, beforeAll, describe, expect, test } from 'vitest';
-import { createServer } from 'vite';
-import { chromium } from 'playwright-core';
+import { devServerAndChromium } from './helpers/pages.js';
 
 const W = 320, H = 200;
-const chromiumArgs = ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--ignore-gpu-blocklist',
-  '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run', '--disable-dev-shm-usage'];
-/** @type {import('vite').ViteDevServer} */ let server;
-/** @type {import('playwright-core').Browser} */ let browser;
-/** @type {string} */ let base;
+/** @type {Awaited<ReturnType<typeof devServerAndChromium>>} */ let env;
 /** @type {string[]} */ const problems = []; // console errors and uncaught page errors, from every page
 
 /** @param {string} query @param {{init?: string, viewport?: {width: number, height: number}}} [o] */
 async function open(query, o = {}) {
-  const page = await browser.newPage({ viewport: o.viewport ?? { width: W, height: H } });
+  const page = await env.browser.newPage({ viewport: o.viewport ?? { width: W, height: H } });
   page.on('console', (m) => { if (m.type() === 'error') problems.push(`${query}: console.error ${m.text()}`); });
   page.on('pageerror', (e) => problems.push(`${query}: page error ${e.message}`));
   if (o.init) await page.addInitScript(o.init);
-  await page.goto(`${base}${query}`);
+  await page.goto(`${env.base}${query}`);
   await page.waitForFunction(() => /** @type {any} */ (window).__playground?.ready || /** @type {any} */ (window).__playground?.error, null, { timeout: 90_000 });
   return page;
 }
@@ -64,18 +59,8 @@ const glError = (page) => page.evaluate(() => /** @type {any} */ (window).__play
 /** @param {import('playwright-core').Page} page @param {Record<string, any>} s */
 const set = (page, s) => page.evaluate((v) => /** @type {any} */ (window).__playground.set(v), s);
 
-beforeAll(async () => {
-  // No watcher and no HMR: an edit elsewhere in the tree must not reload a page mid-test.
-  server = await createServer({ configFile: 'playground/vite.config.js', server: { port: 0, host: '127.0.0.1', hmr: false, watch: null }, logLevel: 'warn', clearScreen: false });
-  await server.listen();
-  base = /** @type {string} */ (server.resolvedUrls?.local[0]);
-  browser = await chromium.launch({ executablePath: process.env.CHROMIUM_PATH || '/usr/bin/chromium', args: chromiumArgs, headless: true });
-}, 60_000);
-
-afterAll(async () => {
-  await browser?.close();
-  await server?.close();
-});
+beforeAll(async () => { env = await devServerAndChromium('playground/vite.config.js'); }, 60_000);
+afterAll(() => env?.close());
 
 describe('playground', () => {
   test('the default scene loads with no console errors and shows lit, coloured geometry', async () => {

@@ -1,6 +1,31 @@
 // Node-side helpers for tests that drive a page in Chromium through playwright-core (the
-// examples, the packed package's import-map page): see the page's WebGL context, count its
-// frames, collect what went wrong, and read its last frame.
+// playground, the examples, the packed package's import-map page): start a dev server and the
+// browser, see the page's WebGL context, count its frames, collect what went wrong, and read
+// its last frame.
+
+import { chromium } from 'playwright-core';
+import { createServer } from 'vite';
+import { chromiumArgs } from '../engines/drivers/chromiumArgs.js';
+
+/** Debian's Chromium (or CHROMIUM_PATH), headless, WebGL2 through SwiftShader. */
+export function launchChromium() {
+  return chromium.launch({ executablePath: process.env.CHROMIUM_PATH || '/usr/bin/chromium', args: chromiumArgs, headless: true });
+}
+
+/**
+ * A Vite dev server of `configFile` on a free loopback port, and Chromium. No watcher and no
+ * HMR: an edit elsewhere in the tree must not reload a page mid-test.
+ * @param {string} configFile
+ */
+export async function devServerAndChromium(configFile) {
+  const server = await createServer({ configFile, server: { port: 0, host: '127.0.0.1', hmr: false, watch: null }, logLevel: 'warn', clearScreen: false });
+  await server.listen();
+  const browser = await launchChromium();
+  return {
+    server, browser, base: /** @type {string} */ (server.resolvedUrls?.local[0]),
+    close: async () => { await browser.close(); await server.close(); },
+  };
+}
 
 /**
  * An init script (before any page script): every WebGL2 context keeps its drawing buffer, so the
