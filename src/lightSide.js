@@ -7,6 +7,7 @@ import { StateError } from '../gl/errors.js';
 import * as check from './check.js';
 
 /**
+ * The lights' members of the public object (README "The object"), over the store and the light source.
  * @param {ReturnType<typeof import('./lightStore.js').createLightStore>} store
  * @param {ReturnType<typeof import('./lightSource.js').createLightSource>} lights
  * @param {{maxLights: number, culling: () => 'gpu' | 'cpu', alive: () => void, lost: () => boolean}} s

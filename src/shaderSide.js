@@ -23,7 +23,10 @@ import { createForwardProgram } from './forwardProgram.js';
  * @property {(what: string) => void} framed throws before the first update()
  */
 
-/** @param {WebGL2RenderingContext} gl @param {ShaderSideState} s */
+/**
+ * The shader side's members of the public object (README "The object").
+ * @param {WebGL2RenderingContext} gl @param {ShaderSideState} s
+ */
 export function createShaderSide(gl, s) {
   const { alive, framed } = s;
   const textureNames = chunkTextures(s.depthCulling);
