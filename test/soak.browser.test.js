@@ -2,7 +2,7 @@
 // moving; the canvas resized), with a brute-force comparison and a reference-list check every
 // 100 frames. Zero mismatches, a constant number of live GL objects, a bounded JS heap.
 import { expect, test } from 'vitest';
-import { createClusteredLighting } from '../src/index.js';
+import { StateError, createClusteredLighting } from '../src/index.js';
 import { compareLists, referenceCull, viewLights } from '../src/reference/index.js';
 import { mulberry32 } from '../scenes/random.js';
 import { plazaMesh } from '../scenes/plaza.js';
@@ -60,5 +60,6 @@ test(`${FRAMES} frames of churn, brute-force checked every ${EVERY}`, async () =
   if (heap.length > 4) expect(Math.max(...heap.slice(-5))).toBeLessThan(2 * heap[1] + 64e6);
   renderer.dispose();
   cl.dispose();
-  expect(cl.info.liveObjects).toBe(0);
+  // Disposed, the object answers nothing (api.browser.test.js counts that dispose() deletes every object it made).
+  expect(() => cl.info).toThrow(StateError);
 }, 600_000);
