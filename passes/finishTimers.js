@@ -35,6 +35,8 @@ export function createFinishTimers(gl, tracker) {
     get latest() { return latest; },
     /** Always available: every browser can sync. */
     get available() { return true; },
+    /** Never skips a frame (it uses no query, so the application's own timer query is no obstacle). */
+    get skipped() { return 0; },
     /** Wait for the GPU (the bench's forward timer uses the same bracket). */
     sync,
     begin() { frame++; current = { frame }; },

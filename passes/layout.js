@@ -226,8 +226,7 @@ export function atlas(what, blockW, blockH, blocks, maxSize, advice) {
 
 /**
  * @param {{width: number, height: number, tileSize: number, slices: number, maxLights: number, capacity: number,
- *          mask: MaskFormatInfo, maxTextureSize: number, maxDrawBuffers: number, maxLayers: number, occupancy?: boolean, depthCulling?: boolean,
- *          memoryBudget?: number}} p memoryBudget: bytes the structures may take (default: no limit)
+ *          mask: MaskFormatInfo, maxTextureSize: number, maxDrawBuffers: number, maxLayers: number}} p
  * @returns {Layout}
  */
 export function computeLayout(p) {
@@ -245,10 +244,12 @@ export function computeLayout(p) {
   // Not fewer for a small record: one program then serves every capacity (src/adaptive.js changes it).
   const passLayers = Math.max(1, Math.min(MAX_PASS_LAYERS, p.maxDrawBuffers));
   const tileColumns = Math.ceil(p.slices / 2);
-  const tilesPerRow = Math.floor(Math.min(M, 4096) / tileColumns);
-  if (tilesPerRow < 1) throw new RangeError(`slices=${p.slices}: a tile's records need ${tileColumns} texels in a row, more than MAX_TEXTURE_SIZE=${M}`);
+  const rowTiles = Math.floor(Math.min(M, 4096) / tileColumns);
+  if (rowTiles < 1) throw new RangeError(`slices=${p.slices}: a tile's records need ${tileColumns} texels in a row, more than MAX_TEXTURE_SIZE=${M}`);
+  const tilesPerRow = Math.min(tiles, rowTiles); // a small grid takes a narrow texture, not a 4096-wide one
   const recordHeight = 2 * Math.ceil(tiles / tilesPerRow);
   if (recordHeight > M) {
+    // One record texel per cluster and layer: the capacity sets the layers, the rows come from tiles and slices alone.
     throw new RangeError(`cluster records: ${tiles} tiles need ${recordHeight} rows, more than MAX_TEXTURE_SIZE=${M}; use a larger tileSize or fewer slices`);
   }
   const sliceBlock = p.slices * (2 * REFINE - 1);
@@ -262,16 +263,6 @@ export function computeLayout(p) {
     tilesPerRow, tileColumns, recordWidth: tilesPerRow * tileColumns, recordHeight,
     storeHeight: Math.ceil(p.maxLights / LIGHTS_PER_ROW), boundsHeight: Math.ceil(p.maxLights / BOUNDS_PER_ROW),
   };
-  if (p.memoryBudget !== undefined) {
-    const m = memoryOf(layout, p.mask, p.occupancy ?? true, p.depthCulling ?? false);
-    if (m.total > p.memoryBudget) {
-      const mb = (/** @type {number} */ b) => `${(b / 1048576).toFixed(1)} MB`;
-      const parts = Object.entries(m).filter(([k, v]) => k !== 'total' && v > 0).sort((a, b) => b[1] - a[1]).map(([k, v]) => `${k} ${mb(v)}`);
-      throw new RangeError(`${p.width}x${p.height} with ${tiles} tiles of ${p.tileSize} px, ${p.slices} slices and ${p.capacity} lights per cluster needs ` +
-        `${mb(m.total)} of GPU memory (${parts.join(', ')}), more than memoryBudget=${mb(p.memoryBudget)}: ` +
-        'use a larger tileSize, fewer slices or a smaller maxLightsPerCluster, or raise the memoryBudget option');
-    }
-  }
   return layout;
 }
 

@@ -48,7 +48,9 @@ export function createStatsPass(gl, ctx) {
       w = layout.recordWidth; h = layout.recordHeight;
       targets.add(gl.RGBA32UI, 1, h, [0, 0, 0, 0]);
       targets.add(gl.RGBA32UI, 1, 1, [0, 0, 0, 0]);
-      if (pending) { gl.deleteSync(pending.sync); pending = null; }
+      // A readback in flight stays: it is taken as usual and carries the old generation, so it is
+      // ignored. (Dropping it would write the pack buffer again before it was read, which Chromium
+      // answers with a performance warning and a discarded shadow copy.)
       generation++;
     },
     /**
@@ -77,6 +79,10 @@ export function createStatsPass(gl, ctx) {
       gl.activeTexture(gl.TEXTURE0);
       gl.bindTexture(gl.TEXTURE_2D_ARRAY, null);
       gl.bindBuffer(gl.PIXEL_PACK_BUFFER, pbo);
+      // New storage for every readback: Chromium keeps a shadow copy of a fenced READ buffer and
+      // warns ("written again before being read back") when the same storage is written again,
+      // even after it was read (measured in Chromium 156; re-specifying the 16 bytes is free).
+      gl.bufferData(gl.PIXEL_PACK_BUFFER, 16, gl.STREAM_READ);
       gl.readPixels(0, 0, 1, 1, gl.RGBA_INTEGER, gl.UNSIGNED_INT, 0); // into the pack buffer: queued, no wait
       gl.bindBuffer(gl.PIXEL_PACK_BUFFER, null);
       gl.bindFramebuffer(gl.FRAMEBUFFER, null);

@@ -74,7 +74,7 @@ export function debugReadback(gl, tracker, state, alive) {
      */
     async readDepthBounds() {
       const s = current('readDepthBounds');
-      if (!s.depthCulling) throw new StateError('readDepthBounds: create with depthCulling "behind" or "range"');
+      if (!s.depthCulling) throw new StateError('readDepthBounds: this object was created with depthCulling "off"');
       return { tiles: /** @type {import('./reference/grid.js').TileClusters[]} */ (await readTiles(s)) };
     },
   };

@@ -13,10 +13,10 @@ import { MAX_LIGHTS, maxCapacity } from '../passes/layout.js';
  * @property {number} [slices] clusters per tile: the depth slices of the plain grid, 1..1024; depth-aware culling refines
  *   each into up to 4 (default 16)
  * @property {number | null} [sliceNear] view depth where slice 0 ends; null: far/500 clamped to [near, 1000*near] (default null)
- * @property {number | 'auto'} [maxLightsPerCluster] record capacity, 1..(8*MAX_ARRAY_TEXTURE_LAYERS-2): at least 2046 on
- *   every WebGL2 device; 'auto': 62, grown to hold the fullest cluster (a few frames after it overflows) and shrunk when
- *   the clusters stay far below it (default 'auto'). A cluster with more lights is still shaded with all of them (a
- *   slower mask walk).
+ * @property {number | 'auto'} [maxLightsPerCluster] record capacity, 1..`info.limits.maxLightsPerCluster` (4 ×
+ *   MAX_ARRAY_TEXTURE_LAYERS − 3: at least 1,021 on every WebGL2 device); 'auto': 29 (one compaction pass), grown to hold
+ *   the fullest cluster a few frames after it overflows and shrunk when the clusters stay far below it (default 'auto').
+ *   A cluster with more lights is still shaded with all of them (a slower mask walk).
  * @property {'auto' | 'rgba8' | 'float'} [maskFormat] 'auto' picks float if its self-test passes, else rgba8 (default 'auto')
  * @property {boolean} [occupancy] build per-word occupancy so loops skip empty mask words (default true)
  * @property {boolean} [checkErrors] debugging: call gl.getError() after every pass and throw naming the pass.
@@ -36,15 +36,17 @@ import { MAX_LIGHTS, maxCapacity } from '../passes/layout.js';
  *   viewport, texture unit and unpack flag it touches and leaves blendFunc ONE/ZERO, blendEquation FUNC_ADD, colorMask
  *   all true and UNPACK_ROW_LENGTH 0 (the GL defaults: reading them back is a synchronous round trip in Chromium);
  *   'all' reads and restores those too, at that cost (default 'bindings')
- * @property {number} [memoryBudget] megabytes the module's GPU structures may take at one viewport size; resize() to a size
- *   that needs more throws a RangeError saying what takes it (info.memory has the figures), 1..65536 (default 256)
  * @property {'gpu' | 'cpu'} [culling] 'gpu': the passes build the lists; 'cpu': the float64 reference culler
  *   builds them on the CPU and uploads them (the classic approach, for comparison; same shading) (default 'gpu')
+ * @property {number} [memoryBudgetMB] the most GPU memory (MB of 2^20 bytes, `info.memory.total`) the module's structures
+ *   may take: a resize() above it throws a RangeError that names the cost and the old size stays in use. > 0, or
+ *   Infinity for no budget (default 256)
  */
 
-/** @type {Required<ClusteredLightingOptions>} */
+/** Every option and its default (frozen). @type {Readonly<Required<ClusteredLightingOptions>>} */
 export const DEFAULT_OPTIONS = Object.freeze({
-  maxLights: 1024, tileSize: 'auto', slices: 16, sliceNear: null, maxLightsPerCluster: 'auto', maskFormat: 'auto', occupancy: true, checkErrors: false, gpuTimers: false, depthCulling: 'auto', lodPixels: 0, preserveState: 'bindings', culling: 'gpu', memoryBudget: 256,
+  maxLights: 1024, tileSize: 'auto', slices: 16, sliceNear: null, maxLightsPerCluster: 'auto', maskFormat: 'auto', occupancy: true, checkErrors: false, gpuTimers: false, depthCulling: 'auto', lodPixels: 0, preserveState: 'bindings', culling: 'gpu',
+  memoryBudgetMB: 256,
 });
 
 /** @param {unknown} v @returns {boolean | 'finish'} */
@@ -65,7 +67,7 @@ export function parseOptions(options, maxLayers) {
     tileSize: o.tileSize === 'auto' ? /** @type {const} */ ('auto') : check.int('tileSize', o.tileSize, 1, 4096),
     slices: check.int('slices', o.slices, 1, 1024),
     sliceNear: o.sliceNear,
-    capacity: o.maxLightsPerCluster === 'auto' ? /** @type {const} */ ('auto') : check.int('maxLightsPerCluster', o.maxLightsPerCluster, 1, maxCapacity(maxLayers)),
+    capacity: o.maxLightsPerCluster === 'auto' ? /** @type {const} */ ('auto') : capacityOption(o.maxLightsPerCluster, maxLayers),
     maskFormat: check.oneOf('maskFormat', o.maskFormat, /** @type {const} */ (['auto', 'rgba8', 'float'])),
     occupancy: check.bool('occupancy', o.occupancy),
     checkErrors: check.bool('checkErrors', o.checkErrors),
@@ -74,6 +76,29 @@ export function parseOptions(options, maxLayers) {
     lodPixels: check.int('lodPixels', o.lodPixels, 0, 4096),
     preserveAll: check.oneOf('preserveState', o.preserveState, /** @type {const} */ (['bindings', 'all'])) === 'all',
     depthCulling: check.oneOf('depthCulling', o.depthCulling, /** @type {const} */ (['auto', 'off', 'behind', 'range'])),
-    memoryBudget: check.num('memoryBudget', o.memoryBudget, 1, 65536) * 1048576,
+    memoryBudget: budgetOption(o.memoryBudgetMB) * MB,
   };
+}
+
+/** Bytes in the MB of memoryBudgetMB and of the memory messages. */
+export const MB = 2 ** 20;
+
+/** memoryBudgetMB: a number > 0, Infinity included (no budget). @param {unknown} v */
+function budgetOption(v) {
+  if (typeof v !== 'number' || !(v > 0)) throw new RangeError(`memoryBudgetMB=${check.show(v)}, must be a number > 0 (Infinity: no budget)`);
+  return v;
+}
+
+/**
+ * maxLightsPerCluster: its bound is the device's (a record is one layer of an array texture per
+ * 4 entries, after a 3-entry header), so the message says where it comes from.
+ * @param {unknown} v @param {number} maxLayers MAX_ARRAY_TEXTURE_LAYERS
+ */
+function capacityOption(v, maxLayers) {
+  const max = maxCapacity(maxLayers);
+  if (typeof v !== 'number' || !Number.isInteger(v) || v < 1 || v > max) {
+    throw new RangeError(`maxLightsPerCluster=${check.show(v)}, must be an integer in 1..${max} or "auto" (this device: ` +
+      `MAX_ARRAY_TEXTURE_LAYERS=${maxLayers}; info.limits.maxLightsPerCluster)`);
+  }
+  return v;
 }

@@ -27,7 +27,7 @@ describe('bench (tiny run, Chromium)', () => {
     for (const c of res.cases) {
       expect(c.failed, `case ${c.id} ${c.method}`).toBeNull();
       expect(c.frames).toBeGreaterThanOrEqual(5);
-      if (c.method === 'playcanvas') { expect(c.error).toBeNull(); expect(c.errorNote).toMatch(/not comparable/); }
+      if (c.method.startsWith('playcanvas')) { expect(c.error).toBeNull(); expect(c.errorNote).toMatch(/not comparable/); }
       else expect(c.error, `${c.method} error`).not.toBeNull();
       if (c.culling) {
         expect(c.culling.falseNegatives).toBe(0);

@@ -1,6 +1,6 @@
 import { describe, expect, test } from 'vitest';
 import { mat4 } from 'gl-matrix';
-import { axisSlopeBounds, clusterCoords, clusterIndex, makeGrid, nearFarFromProjection, projectionParams, sliceDepthRange, sliceOfDepth, tileOfPixel } from '../src/reference/index.js';
+import { REFINE, axisSlopeBounds, clusterCoords, clusterIndex, fineSliceOfDepth, makeGrid, nearFarFromProjection, projectionParams, sliceDepthRange, sliceOfDepth, tileOfPixel } from '../src/reference/index.js';
 import { mulberry32 } from '../scenes/random.js';
 import { pixelOfSlopeX, slopeOfPixelX, slopeOfPixelY, pixelOfSlopeY } from '../src/reference/grid.js';
 
@@ -9,11 +9,13 @@ const grid = (o = {}) => makeGrid({ width: 1280, height: 720, tileSize: 64, slic
 
 describe('slices', () => {
   const g = grid();
-  test('slice 0 ends at sliceNear; exponential after it; the last slice is open', () => {
+  test('fine slice 0 ends at sliceNear; exponential after it; a slice is REFINE fine slices; the last is open', () => {
     expect(g.sliceNear).toBeCloseTo(200 / 500, 12);
     expect(sliceOfDepth(g, 0.1)).toBe(0);
-    expect(sliceOfDepth(g, g.sliceNear * (1 - 1e-12))).toBe(0);
-    expect(sliceOfDepth(g, g.sliceNear)).toBe(1);
+    expect(fineSliceOfDepth(g, g.sliceNear * (1 - 1e-12))).toBe(0);
+    expect(fineSliceOfDepth(g, g.sliceNear)).toBe(1);
+    for (const d of [0.1, 0.5, 3, 40, 199]) expect(sliceOfDepth(g, d)).toBe(Math.floor(fineSliceOfDepth(g, d) / REFINE));
+    expect(sliceOfDepth(g, sliceDepthRange(g, 1)[0] * (1 + 1e-12))).toBe(1);
     expect(sliceOfDepth(g, 199.999)).toBe(23);
     expect(sliceOfDepth(g, 1e9)).toBe(23);
     expect(sliceOfDepth(g, Infinity)).toBe(23);
@@ -39,8 +41,8 @@ describe('slices', () => {
   test('one slice, and an explicit sliceNear', () => {
     expect(sliceOfDepth(grid({ slices: 1 }), 50)).toBe(0);
     const h = grid({ sliceNear: 5 });
-    expect(sliceOfDepth(h, 4.99)).toBe(0);
-    expect(sliceOfDepth(h, 5)).toBe(1);
+    expect(fineSliceOfDepth(h, 4.99)).toBe(0);
+    expect(fineSliceOfDepth(h, 5)).toBe(1);
     expect(() => grid({ sliceNear: 300 })).toThrow(/sliceNear=300, must be a finite number in \[0.1, 200\)/);
   });
 });

@@ -124,11 +124,16 @@ describe('dispose', () => {
       const core = clustered.core, materials = clustered.materials;
       expect(materials.length).toBe(5);
       expect(core.info.liveObjects).toBeGreaterThan(0);
+      // the module's own textures, to see them deleted (after dispose() its info throws)
+      const textures = core.textureUniforms.map((n) => core.uniforms[n]).filter((t) => t);
+      expect(textures.length).toBeGreaterThan(0);
+      expect(textures.every((t) => gl.isTexture(t))).toBe(true);
       if (order === 'renderer first') renderer.dispose();
       clustered.dispose();
       clustered.dispose(); // idempotent
       if (order === 'clustered first') renderer.dispose();
-      expect(core.info.liveObjects).toBe(0);
+      expect(() => core.info).toThrow(/disposed/);
+      expect(textures.filter((t) => gl.isTexture(t))).toEqual([]);
       for (const m of materials) expect(Object.prototype.hasOwnProperty.call(m, 'onBeforeCompile')).toBe(false);
       expect(() => clustered.update(camera)).toThrow(/disposed/);
       expect(gl.getError()).toBe(gl.NO_ERROR);

@@ -12,8 +12,9 @@ describe('lights', () => {
     expect(checkLight(0, ok)).toMatchObject({ type: 'point', color: [1, 1, 1], intensity: 1, range: 3 });
   });
   test.each([
-    [{ ...ok, range: -1 }, /light 7.range=-1, must be a finite number in \(0, Infinity\]/],
+    [{ ...ok, range: -1 }, /light 7.range=-1, must be a finite number > 0$/],
     [{ ...ok, range: 0 }, /light 7.range=0/],
+    [{ ...ok, range: Infinity }, /^light 7.range=Infinity, must be a finite number > 0 \(a light is culled by its range; rangeForIntensity\(intensity, eps\) gives one\)$/],
     [{ position: [0, 0, 0] }, /light 7.range is missing/],
     [{ ...ok, position: [0, NaN, 0] }, /light 7.position\[1\]=NaN, must be a finite number/],
     [{ ...ok, position: [0, 0] }, /light 7.position=\[0, 0\], must be an array of 3 finite numbers/],
@@ -51,11 +52,19 @@ describe('options and grid', () => {
     expect(() => makeGrid({ ...base, far: 0.05 })).toThrow(/far=0.05/);
     expect(() => makeGrid({ ...base, tileSize: 1.5 })).toThrow(/tileSize=1.5/);
   });
-  test('layouts that exceed MAX_TEXTURE_SIZE or the transform feedback limit say what to change', () => {
+  test('layouts that exceed MAX_TEXTURE_SIZE or MAX_ARRAY_TEXTURE_LAYERS say what to change', () => {
     const mask = { bits: 8, float: false, internalFormat: 0, format: 0, type: 0, bytesPerTexel: 4 };
-    const p = { width: 3840, height: 2160, tileSize: 8, slices: 32, maxLights: 65536, capacity: 62, mask, maxTextureSize: 8192, maxTfComponents: 64 };
+    const p = { width: 3840, height: 2160, tileSize: 8, slices: 32, maxLights: 65536, capacity: 61, mask, maxTextureSize: 8192, maxDrawBuffers: 8, maxLayers: 256 };
     expect(() => computeLayout(p)).toThrow(/tile mask: 2048 blocks of 480x270 texels need .* more than MAX_TEXTURE_SIZE=8192; use a larger tileSize/);
-    expect(() => computeLayout({ ...p, tileSize: 64, capacity: 127 })).toThrow(/maxLightsPerCluster=127 needs 68 transform feedback components.*at most 126/);
-    expect(computeLayout({ ...p, tileSize: 64 }).recordTexels).toBe(8);
+    expect(() => computeLayout({ ...p, tileSize: 64, capacity: 1022 })).toThrow('maxLightsPerCluster=1022 needs 257 record layers, this device allows MAX_ARRAY_TEXTURE_LAYERS=256: maxLightsPerCluster must be at most 1021');
+    expect(() => computeLayout({ ...p, tileSize: 1, maxLights: 64 })).toThrow('cluster records: 8294400 tiles need 64800 rows, more than MAX_TEXTURE_SIZE=8192; use a larger tileSize or fewer slices');
+    // 3 header uints and 61 entries: 16 layers, written 8 at a time
+    const l = computeLayout({ ...p, tileSize: 64 });
+    expect([l.recordLayers, l.passLayers, l.passes]).toEqual([16, 8, 2]);
+    expect(computeLayout({ ...p, tileSize: 64, capacity: 1021 }).recordLayers).toBe(256);
+    // a small grid takes a narrow record texture: 60 x 34 tiles of 16 columns (32 slices / 2)
+    expect([l.tilesPerRow, l.recordWidth, l.recordHeight]).toEqual([256, 4096, 16]);
+    const small = computeLayout({ ...p, width: 64, height: 64, tileSize: 32 });
+    expect([small.tilesPerRow, small.recordWidth, small.recordHeight]).toEqual([4, 64, 2]);
   });
 });

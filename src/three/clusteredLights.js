@@ -14,6 +14,7 @@
 // update() made no GL call (nothing changed) needs neither.
 
 import { ExternalTexture, REVISION, ShaderChunk, Vector4 } from 'three';
+import { FRAME_UNIFORMS } from '../../glsl/frameUniforms.js';
 import * as check from '../check.js';
 import { DEFAULT_OPTIONS, StateError, createClusteredLighting } from '../index.js';
 import { createPatcher } from './materials.js';
@@ -109,7 +110,8 @@ export class ClusteredLights {
   /** The chunk of the current configuration (it may change with the mask format after a context restore). */
   #refreshChunk() {
     const chunk = this.#cl.glsl;
-    for (const name of Object.keys(this.#cl.uniforms)) {
+    // Names only: the values exist from the first update() on (the frame fills them in).
+    for (const name of [...Object.keys(FRAME_UNIFORMS), ...this.#textureNames]) {
       this.#uniforms[name] ||= { value: this.#textureNames.has(name) ? new ExternalTexture(null) : null };
     }
     if (chunk !== this.#chunk && this.#chunk) this.#patcher.recompile();

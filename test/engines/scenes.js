@@ -82,6 +82,9 @@ function lanterns() {
   return Array.from({ length: 8 }, (_, i) => ({ position: [-5 + 1.5 * i, 1 + (i % 3) * 0.7, 3.5 + 3 * (i % 2)], color: hue(i / 8), intensity: 5, range: 4.5 }));
 }
 
+// A fixed record capacity: the scenes compare the record path (and the overflow scenes the mask
+// walk) against brute force on the first frame, before an automatic capacity would have grown.
+const RECORDS = { maxLightsPerCluster: 126 };
 const YARD_CAMERA = { eye: [0, 9, 18], target: [0, 0, -1], far: 80 };
 const TRANSPARENT = [
   { mesh: () => addWall(emptyMesh(), [-3, 2, 2], 6, 4, [0, 0, 1]), alpha: 0.45, albedo: [0.9, 0.5, 0.3] },
@@ -92,7 +95,7 @@ const TRANSPARENT = [
 function randomRoom(seed, options) {
   const s = randomScene(seed);
   return {
-    width: s.width, height: s.height, options: { maxLights: 512, tileSize: s.tileSize, slices: s.slices, ...options },
+    width: s.width, height: s.height, options: { ...RECORDS, maxLights: 512, tileSize: s.tileSize, slices: s.slices, ...options },
     camera: { eye: s.eye, target: s.target, fovY: s.fovY, near: s.near, far: s.far }, lights: s.lights,
     layers: [{ mesh: () => room(s.eye, 12, 8) }], exposure: 2,
   };
@@ -102,27 +105,27 @@ function randomRoom(seed, options) {
 export const SCENES = [
   {
     name: 'plaza-points-float', about: 'plaza, 256 point lights, float masks',
-    build: () => ({ width: 96, height: 64, options: { maxLights: 256, tileSize: 16, slices: 16, maskFormat: 'float' },
+    build: () => ({ width: 96, height: 64, options: { ...RECORDS, maxLights: 256, tileSize: 16, slices: 16, maskFormat: 'float' },
       camera: { eye: [0, 12, 40], target: [0, 0, 0] }, lights: plazaLights(256), layers: [{ mesh: plazaMesh }] }),
   },
   {
     name: 'plaza-points-rgba8', about: 'plaza, 256 point lights, RGBA8 masks',
-    build: () => ({ width: 96, height: 64, options: { maxLights: 256, tileSize: 16, slices: 16, maskFormat: 'rgba8' },
+    build: () => ({ width: 96, height: 64, options: { ...RECORDS, maxLights: 256, tileSize: 16, slices: 16, maskFormat: 'rgba8' },
       camera: { eye: [0, 12, 40], target: [0, 0, 0] }, lights: plazaLights(256), layers: [{ mesh: plazaMesh }] }),
   },
   {
     name: 'plaza-dense-float', about: 'plaza, 2,048 short-range lights, 8 px tiles, 128x96',
-    build: () => ({ width: 128, height: 96, options: { maxLights: 2048, tileSize: 8, slices: 24, maskFormat: 'float' },
+    build: () => ({ width: 128, height: 96, options: { ...RECORDS, maxLights: 2048, tileSize: 8, slices: 24, maskFormat: 'float' },
       camera: { eye: [0, 6, 22], target: [0, 0, 0], far: 120 }, lights: plazaLights(2048, { range: 2.5 }), layers: [{ mesh: plazaMesh }], exposure: 1.5 }),
   },
   {
     name: 'spots-float', about: '48 spot lights of every cone width, float masks',
-    build: () => ({ width: 96, height: 64, options: { maxLights: 64, tileSize: 16, slices: 16, maskFormat: 'float' },
+    build: () => ({ width: 96, height: 64, options: { ...RECORDS, maxLights: 64, tileSize: 16, slices: 16, maskFormat: 'float' },
       camera: YARD_CAMERA, lights: spots(41, 48), layers: [{ mesh: yard }], exposure: 1.2 }),
   },
   {
     name: 'spots-rgba8-no-occupancy', about: '48 tilted spots, RGBA8 masks, occupancy off',
-    build: () => ({ width: 96, height: 64, options: { maxLights: 64, tileSize: 12, slices: 12, maskFormat: 'rgba8', occupancy: false },
+    build: () => ({ width: 96, height: 64, options: { ...RECORDS, maxLights: 64, tileSize: 12, slices: 12, maskFormat: 'rgba8', occupancy: false },
       camera: YARD_CAMERA, lights: spots(42, 48, { down: 1.4 }), layers: [{ mesh: yard }], exposure: 1.2 }),
   },
   {
@@ -132,12 +135,12 @@ export const SCENES = [
   },
   {
     name: 'overflow-rgba8', about: '600 lights in one cluster, capacity 126, RGBA8 masks',
-    build: () => ({ width: 64, height: 48, options: { maxLights: 600, tileSize: 16, slices: 8, maskFormat: 'rgba8' },
+    build: () => ({ width: 64, height: 48, options: { ...RECORDS, maxLights: 600, tileSize: 16, slices: 8, maskFormat: 'rgba8' },
       camera: { eye: [0, 3, 6], target: [0, 0.5, 0], far: 50 }, lights: crowd([0, 0.6, 0]), layers: [{ mesh: yard }], expectOverflow: true }),
   },
   {
     name: 'camera-inside-float', about: 'the camera inside point and spot lights, in a room',
-    build: () => ({ width: 96, height: 64, options: { maxLights: 64, tileSize: 16, slices: 16, maskFormat: 'float' },
+    build: () => ({ width: 96, height: 64, options: { ...RECORDS, maxLights: 64, tileSize: 16, slices: 16, maskFormat: 'float' },
       camera: { eye: [0, 0, 0], target: [0.3, -0.4, -5], near: 0.1, far: 40 }, layers: [{ mesh: () => room([0, 0, 0], 5, 4) }], exposure: 1.5,
       lights: [
         { position: [0.2, 0.1, -0.3], range: 6, color: [1, 0.8, 0.6], intensity: 3 },
@@ -151,7 +154,7 @@ export const SCENES = [
     name: 'headlamp-rgba8', about: 'a spot light exactly at the eye, aimed along the view (a flashlight), plus a point light at the eye',
     build: () => {
       const eye = [0, 2, 9], target = [0, 0.5, 0], d = target.map((x, i) => x - eye[i]), n = Math.hypot(...d);
-      return { width: 96, height: 64, options: { maxLights: 16, tileSize: 16, slices: 16, maskFormat: 'rgba8' },
+      return { width: 96, height: 64, options: { ...RECORDS, maxLights: 16, tileSize: 16, slices: 16, maskFormat: 'rgba8' },
         camera: { eye, target, far: 60 }, layers: [{ mesh: yard }], exposure: 3,
         lights: [
           { type: 'spot', position: eye, direction: d.map((x) => x / n), range: 25, intensity: 60, outerConeAngle: 0.45, innerConeAngle: 0.2 },
@@ -161,7 +164,7 @@ export const SCENES = [
   },
   {
     name: 'near-plane-rgba8', about: 'lights behind the camera and across the near plane (near 0.5), RGBA8',
-    build: () => ({ width: 80, height: 56, options: { maxLights: 64, tileSize: 8, slices: 12, maskFormat: 'rgba8' },
+    build: () => ({ width: 80, height: 56, options: { ...RECORDS, maxLights: 64, tileSize: 8, slices: 12, maskFormat: 'rgba8' },
       camera: { eye: [0, 0, 0], target: [0, -0.3, -5], near: 0.5, far: 60 }, layers: [{ mesh: () => room([0, 0, 0], 5, 4) }], exposure: 2,
       lights: [
         ...[-1, 1].map((x) => ({ position: [x, 0, 2], range: 4, intensity: 2, color: [1, 0.5, 0.2] })), // behind, reaching forward
@@ -173,12 +176,12 @@ export const SCENES = [
   },
   {
     name: 'transparency-float', about: 'two blended walls over the yard, spots between them, float masks',
-    build: () => ({ width: 96, height: 64, options: { maxLights: 64, tileSize: 16, slices: 16, maskFormat: 'float' },
+    build: () => ({ width: 96, height: 64, options: { ...RECORDS, maxLights: 64, tileSize: 16, slices: 16, maskFormat: 'float' },
       camera: YARD_CAMERA, lights: [...spots(43, 32), ...lanterns()], layers: [{ mesh: yard }, ...TRANSPARENT], exposure: 1.2 }),
   },
   {
     name: 'transparency-rgba8', about: 'blended walls lit by point lights, RGBA8 masks',
-    build: () => ({ width: 96, height: 64, options: { maxLights: 256, tileSize: 16, slices: 16, maskFormat: 'rgba8' },
+    build: () => ({ width: 96, height: 64, options: { ...RECORDS, maxLights: 256, tileSize: 16, slices: 16, maskFormat: 'rgba8' },
       camera: YARD_CAMERA, lights: plazaLights(256, { range: 5, intensity: 3 }).map((l) => ({ ...l, position: [l.position[0] / 3, l.position[1], l.position[2] / 3] })),
       layers: [{ mesh: yard }, ...TRANSPARENT], exposure: 0.7 }),
   },
@@ -192,6 +195,6 @@ export const SCENES = [
   },
   {
     name: 'three-forward-float', about: 'three.js r187: 16 point + 8 spot lights through the adapter, against three.js\'s own forward rendering',
-    three: { width: 128, height: 72, options: { maxLights: 64, tileSize: 16, slices: 16, maskFormat: 'float' } },
+    three: { width: 128, height: 72, options: { ...RECORDS, maxLights: 64, tileSize: 16, slices: 16, maskFormat: 'float' } },
   },
 ];

@@ -29,7 +29,7 @@ renderer.setAnimationLoop(() => {
 });
 
 const count: number = clustered.lightCount;
-const tile: number = DEFAULT_THREE_OPTIONS.tileSize;
+const tile: number | 'auto' = DEFAULT_THREE_OPTIONS.tileSize;
 const loop: 'clustered' | 'all' = clustered.loop;
 const materials: THREE.Material[] = clustered.materials;
 const target = new THREE.WebGLRenderTarget(4, 4, { type: THREE.FloatType });
