@@ -4,7 +4,7 @@
 // (SwiftShader): brute force at 4,096 lights and 320x180 takes about 20 s per frame here.
 
 /** The plaza's nearest visible surface is 14 m deep, so slices start at 10 m instead of far/500 = 0.4 m. */
-const SLICE_NEAR = { plaza: 10, street: null, indoor: null };
+const SLICE_NEAR = { plaza: 10, street: null, indoor: null, 'boxes-1': null, 'boxes-2': null, 'boxes-3': null };
 
 /**
  * The "skip what a scene doesn't need" items (issue 7), each measured against the head (the
@@ -43,11 +43,11 @@ export const GRIDS = {
   head: { prepass: true },
   nodepth: { prepass: false },
   rgba8: { maskFormat: 'rgba8', prepass: true },
-  t4: { tileSize: 4, prepass: true },
-  t6: { tileSize: 6, prepass: true },
   t8: { tileSize: 8, prepass: true },
   t12: { tileSize: 12, prepass: true },
   t16: { tileSize: 16, prepass: true },
+  t24: { tileSize: 24, prepass: true },
+  t32: { tileSize: 32, prepass: true },
   s8: { slices: 8, prepass: true },
   s32: { slices: 32, prepass: true },
   old: { tileSize: 12, slices: 48, sliceNear: 'scene', capacity: 126, maskFormat: 'float', prepass: false },
@@ -167,12 +167,14 @@ function planFor(mode) {
     if (n > 4096) g.noReference = 'no reference image: the physical reference of 16,384 indoor lights takes ~30 min here';
     groups.push(g);
   }
+  // Seeded random box scenes, mixed point and spot lights (scenes/boxes.js): how tight the lists are on scenes nobody tuned for.
+  for (const seed of [1, 2, 3]) groups.push(group({ scene: `boxes-${seed}`, lights: 2048, eps: null, ...R, tag: 'boxes' }, { grids: ['head', 'nodepth'] }));
   // Cut-off sweep (1,024 plaza lights): range = sqrt(1 / eps); two grids, the CPU culler, brute force.
   for (const eps of halvings(5).slice(1)) groups.push(group({ scene: 'plaza', lights: 1024, eps, ...R, tag: 'eps' }, { grids: ['head', 'nodepth'], cpu: true, brute: true }));
   groups.push(...skipGroups());
   // The adapter's state hand-back: renderer.resetState() against the exact restore, every frame moving.
   groups.push(group({ scene: 'plaza', lights: 4096, eps: 1 / 16, ...R, tag: 'three-state' }, { engines: [THREE_OURS], threeVariants: ['state restore'] }));
-  groups.push(group({ scene: 'plaza', lights: 4096, eps: 1 / 16, ...R, tag: 'grid' }, { grids: ['head', 't4', 't6', 't8', 't12', 't16', 's8', 's32', 'old'] }));
+  groups.push(group({ scene: 'plaza', lights: 4096, eps: 1 / 16, ...R, tag: 'grid' }, { grids: ['head', 't8', 't12', 't16', 't24', 't32', 's8', 's32', 'old'] }));
   // The headline light count at the canonical 1280x720 (no brute force: ~3 minutes a frame here).
   const hd = group({ scene: 'plaza', lights: 4096, eps: 1 / 16, width: 1280, height: 720, tag: 'hd' }, { grids: ['head', 'nodepth'], variants: [TUNED], cpu: true, engines: ['babylon', 'playcanvas', PLAYCANVAS_ISQ] });
   hd.noReference = 'no reference image at 1280x720 (the physical reference takes ~8 min there); see the 320x180 rows for errors';

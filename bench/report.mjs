@@ -40,7 +40,8 @@ export function summarize(r) {
     const tuned = rs.filter((x) => x.slowerThanTunedBy[e] != null);
     return {
       engine: r.engines?.[e] || e, method: e, ratios: rs.map((x) => ({ lights: x.lights, width: x.width, height: x.height, ratio: x.slowerBy[e], ratioTuned: x.slowerThanTunedBy[e] ?? null })),
-      met: rs.length ? rs.every((x) => /** @type {number} */ (x.slowerBy[e]) > 1) : null, metTuned: tuned.length ? tuned.every((x) => /** @type {number} */ (x.slowerThanTunedBy[e]) > 1) : null, notRun: fails,
+      // issue 12: ours at most 0.8x its time, i.e. it takes at least 1.25x ours
+      met: rs.length ? rs.every((x) => /** @type {number} */ (x.slowerBy[e]) >= 1.25) : null, metTuned: tuned.length ? tuned.every((x) => /** @type {number} */ (x.slowerThanTunedBy[e]) >= 1.25) : null, notRun: fails,
     };
   });
   // Cut-off sweep on the head grid: light-cluster pairs and evaluated lights per halving of eps.
@@ -68,8 +69,43 @@ export function summarize(r) {
       fasterThanEngines: engines,
       cpuFlat: { perLights: cpu, maxOverMin: cpuVals.length > 1 ? Math.max(...cpuVals) / Math.min(...cpuVals) : null },
       zeroFalseNegatives: { cases: withCulling.length, falseNegatives: fn, met: withCulling.length ? fn === 0 : null },
+      ...issue12Targets(cases),
     },
     epsSweep: { lights: sweep.length ? (key?.lights === 32 ? 32 : 1024) : null, points: sweep, pairs: growth('pairs'), evaluated: growth('evaluated'), reaching: growth('reaching'), predicted: 2 ** 1.5 },
+  };
+}
+
+/**
+ * Issue 12's targets that a run can judge, each on the head case (the defaults with the depth
+ * pre-pass): lights evaluated per fragment over lights reaching it (plaza 4,096 <= 1.6; the
+ * indoor, street and random box scenes <= 2.0), the culling passes' share of the frame at
+ * 1280x720 (<= 20 %, where the GPU timers exist), no overflowing cluster at 16,384 and 65,536
+ * plaza lights, frame growth per 4x lights from 4,096 (<= 4x), and 16,384 lights no slower than
+ * PlayCanvas.
+ * @param {any[]} cases
+ */
+function issue12Targets(cases) {
+  const head = cases.filter((c) => HEAD(c) && ok(c));
+  const plaza = (/** @type {number} */ n, w = 320) => head.find((c) => c.scene === 'plaza' && c.lights === n && c.width === w && c.eps === 1 / 16 && c.tag !== 'skip');
+  const fp = (/** @type {any} */ c) => c?.culling?.falsePositiveRatio ?? null;
+  const p4 = plaza(4096) || head.find((c) => c.scene === 'plaza' && c.culling);
+  const others = head.filter((c) => c.culling && c.scene !== 'plaza').map((c) => ({ scene: c.scene, lights: c.lights, ratio: fp(c) }));
+  const hd = plaza(4096, 1280);
+  const fwd = hd?.gpuMsByPass?.forward;
+  const share = hd && fwd != null ? (hd.msMedian - fwd) / hd.msMedian : null;
+  const dense = [16384, 65536].map((n) => plaza(n)).filter(Boolean).map((c) => ({ lights: c.lights, overflowed: c.clusterStats?.overflowed ?? null, maxPerCluster: c.clusterStats?.maxPerCluster ?? null }));
+  const steps = [4096, 16384, 65536].map((n) => plaza(n)).filter(Boolean);
+  const growth = steps.slice(1).map((c, i) => ({ from: steps[i].lights, to: c.lights, frame: c.msMedian / steps[i].msMedian,
+    reaching: c.culling && steps[i].culling ? c.culling.reachingPerFragment.mean / steps[i].culling.reachingPerFragment.mean : null }));
+  const pc16 = cases.find((c) => c.method === 'playcanvas' && ok(c) && c.scene === 'plaza' && c.lights === 16384 && c.width === 320);
+  const o16 = plaza(16384);
+  return {
+    fpPlaza: p4 ? { lights: p4.lights, ratio: fp(p4), met: fp(p4) != null ? fp(p4) <= 1.6 : null } : null,
+    fpOther: { scenes: others, met: others.length ? others.every((x) => x.ratio != null && x.ratio <= 2) : null },
+    cullingShareHd: hd ? { frameMs: hd.msMedian, forwardMs: fwd ?? null, share, met: share != null ? share <= 0.2 : null } : null,
+    noOverflowDense: { cases: dense, met: dense.length ? dense.every((x) => x.overflowed === 0) : null },
+    growth: { steps: growth, met: growth.length ? growth.every((x) => x.frame <= 4) : null },
+    denseVsPlayCanvas: o16 && pc16 ? { oursMs: o16.msMedian, playcanvasMs: pc16.msMedian, playcanvasLights: pc16.lightsUsed, met: o16.msMedian <= pc16.msMedian } : null,
   };
 }
 
@@ -132,10 +168,18 @@ export function markdown(r) {
   for (const e of t.fasterThanEngines) {
     const rs = e.ratios.map((/** @type {any} */ x) => `${x.lights}${x.width !== 320 ? ` at ${x.width}x${x.height}` : ''}: ${f(x.ratio, 2)}x${x.ratioTuned != null ? ` (${f(x.ratioTuned, 2)}x)` : ''}`).join(', ');
     const met = (/** @type {boolean | null} */ m) => (m ? 'yes' : m === false ? '**no**' : '-');
-    L.push(`| ours faster than ${e.engine} (its time / ours per light count; in brackets / ours with depthCulling 'range' + the lean shader variant) | ${rs || 'not measured'}${e.notRun.length ? `; not run at ${e.notRun.map((/** @type {any} */ x) => x.lights).join(', ')}` : ''} | ${met(e.met)}${e.metTuned != null ? ` (${met(e.metTuned)})` : ''} |`);
+    L.push(`| ours at most 0.8x the time of ${e.engine} (its time / ours per light count, >= 1.25 meets it; in brackets / ours with the lean shader variant) | ${rs || 'not measured'}${e.notRun.length ? `; not run at ${e.notRun.map((/** @type {any} */ x) => x.lights).join(', ')}` : ''} | ${met(e.met)}${e.metTuned != null ? ` (${met(e.metTuned)})` : ''} |`);
   }
   L.push(`| CPU ms per frame flat in light count (ours, unchanged lights) | ${t.cpuFlat.perLights.map((/** @type {any} */ x) => `${x.lights}: ${f(x.cpuMsPerFrame)}`).join(', ')} ms; max/min ${f(t.cpuFlat.maxOverMin, 2)} | ${t.cpuFlat.maxOverMin == null ? '-' : t.cpuFlat.maxOverMin < 2 ? 'yes' : '**no**'} |`);
-  L.push(`| zero false negatives | ${t.zeroFalseNegatives.falseNegatives} in ${t.zeroFalseNegatives.cases} cases | ${t.zeroFalseNegatives.met ? 'yes' : '**no**'} |`, '');
+  L.push(`| zero false negatives | ${t.zeroFalseNegatives.falseNegatives} in ${t.zeroFalseNegatives.cases} cases | ${t.zeroFalseNegatives.met ? 'yes' : '**no**'} |`);
+  const yes = (/** @type {boolean | null | undefined} */ m) => (m ? 'yes' : m === false ? '**no**' : 'not measured');
+  if (t.fpPlaza) L.push(`| lights evaluated / reaching per fragment <= 1.6 (plaza, ${t.fpPlaza.lights} lights) | ${f(t.fpPlaza.ratio, 2)} | ${yes(t.fpPlaza.met)} |`);
+  if (t.fpOther.scenes.length) L.push(`| lights evaluated / reaching <= 2.0 (indoor, street, random boxes) | ${t.fpOther.scenes.map((/** @type {any} */ x) => `${x.scene} ${x.lights}: ${f(x.ratio, 2)}`).join(', ')} | ${yes(t.fpOther.met)} |`);
+  if (t.cullingShareHd) L.push(`| culling passes <= 20 % of the frame (plaza, 4096, 1280x720) | ${t.cullingShareHd.share != null ? `${f(100 * t.cullingShareHd.share)} % (frame ${ms(t.cullingShareHd.frameMs)}, forward ${ms(t.cullingShareHd.forwardMs)})` : 'no GPU timers in this browser (npm run profile)'} | ${yes(t.cullingShareHd.met)} |`);
+  if (t.noOverflowDense.cases.length) L.push(`| no overflowing cluster at 16,384 and 65,536 plaza lights | ${t.noOverflowDense.cases.map((/** @type {any} */ x) => `${x.lights}: ${x.overflowed} (fullest ${x.maxPerCluster})`).join(', ')} | ${yes(t.noOverflowDense.met)} |`);
+  if (t.growth.steps.length) L.push(`| frame grows <= 4x per 4x lights from 4,096 (lights reaching a fragment in brackets) | ${t.growth.steps.map((/** @type {any} */ x) => `${x.from} -> ${x.to}: ${f(x.frame, 2)}x (${f(x.reaching, 2)}x)`).join(', ')} | ${yes(t.growth.met)} |`);
+  if (t.denseVsPlayCanvas) L.push(`| 16,384 lights no slower than PlayCanvas | ours ${ms(t.denseVsPlayCanvas.oursMs)}, PlayCanvas ${ms(t.denseVsPlayCanvas.playcanvasMs)} (${t.denseVsPlayCanvas.playcanvasLights} lights shaded) | ${yes(t.denseVsPlayCanvas.met)} |`);
+  L.push('');
   L.push(...headline(r), '');
   if (s.three?.length) {
     const cell = (/** @type {any} */ x) => (!x ? '-' : x.failed ? String(x.failed).replace(/\|/g, '/').slice(0, 40) : `${ms(x.ms)} (CPU ${f(x.cpuMs, 2)} ms)`);

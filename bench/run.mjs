@@ -29,7 +29,7 @@ function parseArgs(argv) {
     else if (a === '--lib') o.lib = argv[++i];
     else if (a === '--only') o.only = argv[++i];
     else if (a === '--merge') o.merge = true;
-    else if (a === '--help' || a === '-h') { console.log('usage: node bench/run.mjs [--quick | --tiny] [--browser chromium|firefox] [--out DIR] [--lib REV] [--only TAG] [--merge]\n  --lib REV: measure the library (src, passes, gl, glsl, scenes) of commit REV instead of the working tree\n  --only TAG: only the groups of that tag (lights, lowres, eps, grid, skip, hd, tiny)\n  --merge: put this run\'s groups into the existing latest.json of --out (replacing groups of the same key), recorded under merged[]'); process.exit(0); }
+    else if (a === '--help' || a === '-h') { console.log('usage: node bench/run.mjs [--quick | --tiny] [--browser chromium|firefox] [--out DIR] [--lib REV] [--only TAG] [--merge]\n  --lib REV: measure the library (src, passes, gl, glsl, scenes) of commit REV instead of the working tree\n  --only TAG: only the groups of that tag (lights, lowres, eps, boxes, grid, skip, hd, three-state, tiny)\n  --merge: put this run\'s groups into the existing latest.json of --out (replacing groups of the same key), recorded under merged[]'); process.exit(0); }
     else throw new Error(`unknown argument ${a} (try --help)`);
   }
   return o;

@@ -36,12 +36,18 @@ void main() {
   outColor = vec4(clShade(s), 1.0); // the lights of this fragment's cluster
 }`;
 
+// Depth only, for the pre-pass: the cheapest program that writes the plane's depth.
+const depthFs = `#version 300 es
+precision highp float;
+void main() {}`;
+
 // Your own GL objects. A lost context takes them with it: cl rebuilds its own, then calls
 // onRestored, where you rebuild yours. While the context is lost, cl's calls that reach the
 // GPU do nothing and throw nothing, so the frame loop below needs no check.
-let programInfo, plane;
+let programInfo, depthInfo, plane;
 function createObjects() {
   programInfo = twgl.createProgramInfo(gl, [vs, fs]);
+  depthInfo = twgl.createProgramInfo(gl, [vs, depthFs]);
   plane = twgl.createBufferInfoFromArrays(gl, {
     position: [-20, 0, -20, -20, 0, 20, 20, 0, 20, -20, 0, -20, 20, 0, 20, 20, 0, -20],
   });
@@ -60,7 +66,15 @@ function frame() {
   mat4.multiply(viewProj, projection, view);
 
   cl.resize(w, h); // no-op unless the size changed
-  cl.update({ view, projection }); // GPU: bounds, masks, compaction; no readback
+  // The fast path: your opaque geometry's depth first (into cl's own depth texture; your GL
+  // state is given back), so that each tile's lists hold only the lights at the depths it shows.
+  const depth = cl.depthPrepass(() => {
+    gl.useProgram(depthInfo.program);
+    twgl.setBuffersAndAttributes(gl, depthInfo, plane);
+    twgl.setUniforms(depthInfo, { uViewProj: viewProj });
+    twgl.drawBufferInfo(gl, plane);
+  });
+  cl.update({ view, projection, depth }); // GPU: bounds, masks, compaction; no readback
 
   gl.viewport(0, 0, w, h);
   gl.clear(gl.COLOR_BUFFER_BIT);

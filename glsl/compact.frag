@@ -27,15 +27,18 @@ flat in int vTileIndex;
 
 CL_RECORD_OUTPUTS
 
-// Does light i meet the cluster? Its entry's depth steps go to `steps`.
+// Does light i meet the cluster? Its entry's depth steps go to `steps`. The sphere first: most
+// candidates end there, before the light's other texels are fetched.
 bool clCandidate(int i, vec4 slopes, vec2 depths, out uvec2 steps) {
   vec4 sph = clBoundsTexel(i, CL_BOUNDS_SPHERE);
-  vec4 sl = clBoundsTexel(i, CL_BOUNDS_SLICES);
-  vec4 apex = vec4(0.0), axis = vec4(0.0);
-  if (clIsSpot(sl.z)) { apex = clBoundsTexel(i, CL_BOUNDS_APEX); axis = clBoundsTexel(i, CL_BOUNDS_AXIS); }
+  vec3 lo, hi;
+  steps = uvec2(0u);
+  if (!clSphereMeetsCluster(slopes, depths, sph, lo, hi)) return false;
   float dc = -sph.z;
   steps = clDepthSteps(dc - sph.w, dc + sph.w, depths.x, depths.y);
-  return clLightMeetsCluster(slopes, depths, sph, sl.zw, apex, axis.xyz);
+  vec4 sl = clBoundsTexel(i, CL_BOUNDS_SLICES);
+  if (!clIsSpot(sl.z)) return true;
+  return clConeMeetsBox(lo, hi, sl.zw, clBoundsTexel(i, CL_BOUNDS_APEX), clBoundsTexel(i, CL_BOUNDS_AXIS).xyz);
 }
 
 void main() {

@@ -26,18 +26,22 @@ bool clSphereMeetsTileCone(ivec2 t, vec4 sph) {
 }
 
 // Test 4: the light against the box of cluster (tile t, slice sl) clipped to the sphere's
-// depth range; spots also against the sphere around that box (Wronski 2016).
+// depth range; spots also against the sphere around that box (Wronski 2016). In two parts, so
+// that the caller fetches a light's cone only when its sphere meets the box.
 // slopes = clTileSlopes(t), depths = the cluster's view depths (tiles.glsl clClusterSlices), hoisted by the caller.
-bool clLightMeetsCluster(vec4 slopes, vec2 depths, vec4 sph, vec2 cone, vec4 apex, vec3 axis) {
+bool clSphereMeetsCluster(vec4 slopes, vec2 depths, vec4 sph, out vec3 lo, out vec3 hi) {
   float dc = -sph.z;
   float a = max(depths.x * (1.0 - CL_D_REL), dc - sph.w);
   float b = depths.y < 0.0 ? dc + sph.w : min(depths.y * (1.0 + CL_D_REL), dc + sph.w);
+  lo = vec3(min(slopes.x * a, slopes.x * b), min(slopes.z * a, slopes.z * b), -b);
+  hi = vec3(max(slopes.y * a, slopes.y * b), max(slopes.w * a, slopes.w * b), -a);
   if (a > b) return false;
-  vec3 lo = vec3(min(slopes.x * a, slopes.x * b), min(slopes.z * a, slopes.z * b), -b);
-  vec3 hi = vec3(max(slopes.y * a, slopes.y * b), max(slopes.w * a, slopes.w * b), -a);
   vec3 e = max(max(lo - sph.xyz, vec3(0.0)), sph.xyz - hi);
-  if (dot(e, e) > sph.w * sph.w) return false;
-  if (!clIsSpot(cone.x)) return true;
+  return dot(e, e) <= sph.w * sph.w;
+}
+
+// The spot part of test 4: the cone against the sphere around the clipped box [lo, hi].
+bool clConeMeetsBox(vec3 lo, vec3 hi, vec2 cone, vec4 apex, vec3 axis) {
   vec3 m = 0.5 * (lo + hi) - apex.xyz;
   float rho = 0.5 * length(hi - lo) * (1.0 + CL_R_REL) + length(apex.xyz) * CL_R_ABS;
   float v1 = dot(m, axis);

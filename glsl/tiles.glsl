@@ -35,10 +35,20 @@ vec4 clClusterSlices(ClTile ti, int j) {
   return vec4(float(f0), float(f1), d0, d1);
 }
 
-// The cluster of a tile that serves view depth d in fine slice f, or -1: d lies outside the
-// tile's lists (a surface the depth did not see, e.g. in front of the opaque one), which the
-// forward shader then shades by walking the masks instead.
+// The cluster of a tile that serves view depth d in fine slice f, or -1: d lies in front of the
+// tile's lists (a surface the depth did not see, e.g. a transparent one in front of the opaque
+// one), which the forward shader then shades by walking the masks instead (exact).
+// Beyond the tile's farthest depth (hi, margins included) a fragment is hidden: it lies behind
+// the opaque surface that the depth shows at its own pixel, which the application's pass draws
+// with depth testing and which replaces it. Such fragments (overdraw: 38 % of the plaza's
+// fragments, 7-18 % of them beyond hi) take the tile's last list, not the mask walk, which made
+// the forward pass 1.3-1.5x slower in SwiftShader. The contract: the depth must come from
+// opaque geometry that the shading pass draws too (docs/guide.md).
+// Just beyond hi, within a slack of 2^-12 of the depth and of the view's distance from the
+// origin (float32 positions far from the origin rebuild depths metres off: at 1e6 without
+// setOrigin, visible fragments landed beyond hi), a fragment still walks the masks.
 int clClusterSlot(ClTile ti, float d, int f) {
-  if (ti.n == 0 || !(d >= ti.lo && d <= ti.hi)) return -1;
+  if (ti.n == 0 || !(d >= ti.lo)) return -1;
+  if (d > ti.hi) return d > ti.hi + (ti.hi + length(clView[3].xyz)) * 0.000244140625 ? ti.n - 1 : -1;
   return (f >> ti.m) - (ti.s0 >> ti.m);
 }

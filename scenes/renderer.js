@@ -50,9 +50,12 @@ void main() {
 `;
 }
 
+// invariant, as in SCENE_VERT: a depth pass of this program and the shading pass of that one give
+// the same depths, so the shading pass can test against the depth pass with LEQUAL.
 const DEPTH_VERT = `#version 300 es
 in vec3 position;
 uniform mat4 uViewProj;
+invariant gl_Position;
 void main() { gl_Position = uViewProj * vec4(position, 1.0); }
 `;
 /** A fragment shader that writes nothing useful: for depth-only draws. */

@@ -259,7 +259,8 @@ export function createClusteredLighting(gl, options) {
           cpuRecordWords = null;
           pipe.run(p.frame, lights);
         }
-        lastKey = p.key;
+        // A frame made with a depth is never reused: the next frame without one must rebuild plain lists.
+        lastKey = p.frame.depth ? null : p.key;
         stale = false;
       } finally {
         restoreState(gl, snap, tracker.released);

@@ -12,13 +12,13 @@ import { cameraMatrices, sceneDef } from './scene.js';
 
 /**
  * @typedef {object} OursCase
- * @property {'plaza' | 'street' | 'indoor'} scene
+ * @property {string} scene 'plaza', 'street', 'indoor' or 'boxes-N' (bench/pages/scene.js)
  * @property {'gpu-clustered' | 'cpu-clustered' | 'brute-force'} method
  * @property {number} lights @property {number} width @property {number} height @property {number | null} eps
  * @property {number} tileSize @property {number} slices @property {number | null} [sliceNear] @property {number} capacity
  * @property {'auto' | 'rgba8' | 'float'} maskFormat
- * @property {{name: string, depthCulling?: 'behind' | 'range', occupancy?: boolean, lodPixels?: number, lean?: boolean, still?: boolean} | null} [variant]
- *   a "skip what is not needed" item (plan.mjs VARIANTS): library options, the lean forward variant, a still camera
+ * @property {{name: string, depthCulling?: 'behind' | 'range', occupancy?: boolean, lodPixels?: number, lean?: boolean, still?: boolean, prepass?: boolean} | null} [variant]
+ *   a "skip what is not needed" item (plan.mjs VARIANTS): library options, the lean forward variant, a still camera, no depth
  * @property {number} batch lights per draw in the measurement passes
  * @property {boolean} [checkBuckets] also count reaching lights by a loop over all lights and compare
  * @property {Record<string, any>} [options] library options that override the grid's (bench/profile.mjs experiments)
@@ -76,7 +76,7 @@ export async function createOurs(cfg) {
   const renderer = createSceneRenderer(gl, cl, mesh, { variants: !!v.lean });
   const forward = createGpuTimer(gl, !!cfg.profile);
   const brute = cfg.method === 'brute-force';
-  const depthOn = cfg.prepass ?? (cfg.options?.depthCulling ?? v.depthCulling ?? 'off') !== 'off';
+  const depthOn = v.prepass ?? cfg.prepass ?? (cfg.options?.depthCulling ?? v.depthCulling ?? 'off') !== 'off';
   // Depth-aware culling: the module's depth pre-pass (a depth-only draw of the scene) every frame,
   // timed with the frame, then update() with that depth.
   // (prepass 'only': the pre-pass runs, update() gets no depth: what the pre-pass alone costs)
@@ -97,6 +97,7 @@ export async function createOurs(cfg) {
     gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
     forward.time(() => renderer.draw(f));
   };
+
   // Brute force builds no lists: one update() uploads the lights, then frames are draws only.
   if (brute) cl.update(camera);
   const submit = () => {
@@ -127,7 +128,8 @@ export async function createOurs(cfg) {
     async measure(ref, want) {
       await new Promise((r) => setTimeout(r, 50));
       afterFrame();
-      /** @type {any} */ const res = { gpuMsByPass: null, gpuTimerSamples: forward.samples.length };
+      // The grid and capacity the timed frames ran with (an automatic grid may have changed since the first frame).
+      /** @type {any} */ const res = { gpuMsByPass: null, gpuTimerSamples: forward.samples.length, grid: cl.info.grid, capacity: cl.capacity, memory: cl.info.memory };
       // The profiling mode may ask for the fastest frame: on a shared machine, the least disturbed.
       const stat = cfg.profile === 'min' ? (/** @type {number[]} */ a) => (a.length ? Math.min(...a) : null) : median;
       if (forward.available) {

@@ -1,8 +1,9 @@
 // The scene definitions every bench page shares (ours, Babylon.js, PlayCanvas, three.js): the
-// numbers come from scenes/plaza.js and scenes/indoor.js, so all engines render the same lights
+// numbers come from scenes/plaza.js, scenes/indoor.js and scenes/boxes.js, so all engines render the same lights
 // from the same camera. The cut-off eps sets each light's range = sqrt(intensity / eps).
 
 import { mat4 } from 'gl-matrix';
+import { boxesCamera, boxesLights, boxesMesh } from '../../scenes/boxes.js';
 import { INDOOR_CAMERA, indoorLights, indoorMesh } from '../../scenes/indoor.js';
 import { PLAZA_CAMERA, PLAZA_MATERIAL, plazaLights, plazaMesh } from '../../scenes/plaza.js';
 
@@ -13,8 +14,9 @@ export const PLAZA_EPS = 1 / 16;
 export const STREET_CAMERA = Object.freeze({ ...PLAZA_CAMERA, eye: [0.3, 1.6, 48], target: [0.3, 1.2, 0] });
 
 /**
- * Lights, mesh, camera and material of one benchmark scene ('street' is the plaza from STREET_CAMERA).
- * @param {'plaza' | 'street' | 'indoor'} name
+ * Lights, mesh, camera and material of one benchmark scene ('street' is the plaza from STREET_CAMERA;
+ * 'boxes-N' the random box scene of seed N, with its own ranges).
+ * @param {string} name
  * @param {number} n light count
  * @param {number | null} eps cut-off (range = sqrt(I / eps)); null keeps the scene's own ranges
  */
@@ -27,6 +29,13 @@ export function sceneDef(name, n, eps) {
     let lights = indoorLights(n);
     if (eps != null) lights = lights.map((l) => ({ ...l, range: Math.sqrt((l.intensity ?? 1) / eps) }));
     return { name, lights, mesh: indoorMesh, camera: INDOOR_CAMERA, material: PLAZA_MATERIAL, eps };
+  }
+  const boxes = /^boxes-(\d+)$/.exec(name);
+  if (boxes) {
+    const seed = Number(boxes[1]);
+    let lights = boxesLights(seed, n);
+    if (eps != null) lights = lights.map((l) => ({ ...l, range: Math.sqrt((l.intensity ?? 1) / eps) }));
+    return { name, lights, mesh: () => boxesMesh(seed), camera: boxesCamera(seed), material: PLAZA_MATERIAL, eps };
   }
   throw new Error(`unknown scene ${name}`);
 }
