@@ -151,7 +151,9 @@ export function label(c) {
   if (c.variant) return `${c.method === 'three-ours' ? 'three.js + ours' : 'gpu-clustered'} + ${c.variant.name}`;
   if (c.method === 'gpu-clustered' || c.method === 'cpu-clustered') {
     const g = c.grid;
-    return `${c.method} ${g.name} (${g.tileSize} px, ${g.slices} sl${g.sliceNear ? ` from ${g.sliceNear} m` : ''}, cap ${g.capacity}, ${g.maskFormatUsed || g.maskFormat})`;
+    // the grid the module used (after its automatic choices) once measured; 'auto' before
+    const v = (/** @type {any} */ used, /** @type {any} */ asked) => used ?? asked ?? 'auto';
+    return `${c.method} ${g.name} (${v(g.tileSizeUsed, g.tileSize)} px, ${v(g.slicesUsed, g.slices)} sl${g.sliceNear ? ` from ${g.sliceNear} m` : ''}, cap ${v(g.capacityUsed, g.capacity)}, ${v(g.maskFormatUsed, g.maskFormat)})`;
   }
   if (c.method === 'three-ours') return `three.js + ours${c.engine ? ` (three ${c.engine.split(' ')[1]})` : ''}`;
   return c.engine ? `${c.method} (${c.engine.split(' ').pop()})` : c.method;
