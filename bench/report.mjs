@@ -247,7 +247,7 @@ function headline(r) {
   const rowName = (/** @type {any} */ c) => (c.variant ? label(c) : c.method === 'gpu-clustered' ? `${c.method} ${c.grid.name}` : c.method);
   const rows = [...new Map(cs.map((/** @type {any} */ c) => [rowName(c), c])).entries()];
   const ours = (/** @type {number} */ n) => cs.find((/** @type {any} */ c) => HEAD(c) && c.lights === n);
-  const L = [`Plaza, 320x180, eps 1/16 (range 4 m): median ms per frame, and in brackets that time over ours (gpu-clustered ${cs.find(HEAD)?.grid ? `${cs.find(HEAD).grid.tileSize} px tiles, ${cs.find(HEAD).grid.slices} slices` : ''}) measured beside it.`, ''];
+  const L = [`Plaza, 320x180, eps 1/16 (range 4 m): median ms per frame, and in brackets that time over ours (gpu-clustered ${cs.find(HEAD)?.grid ? `head: the defaults with the depth pre-pass, here ${cs.find(HEAD).grid.tileSizeUsed ?? cs.find(HEAD).grid.tileSize ?? 'auto'} px tiles, ${cs.find(HEAD).grid.slicesUsed ?? cs.find(HEAD).grid.slices ?? 'auto'} slices` : ''}) measured beside it.`, ''];
   L.push(`| method | ${counts.join(' | ')} |`, `|---|${counts.map(() => '---').join('|')}|`);
   for (const [name, any] of rows) {
     const cells = counts.map((n) => {

@@ -4,8 +4,9 @@
 // Disabled, it keeps a 1x1 placeholder (the programs then read the plain tile from constants).
 
 import { buildProgram } from '../gl/program.js';
-import { targetSet } from '../gl/targets.js';
-import { applyFrame, frameLocations } from './frame.js';
+import { bindTextures } from '../gl/textures.js';
+import { frameLocations } from './frame.js';
+import { passShell } from './fullscreen.js';
 
 /**
  * The depth input of one frame, checked by src/frame.js.
@@ -20,8 +21,7 @@ export function createDepthBoundsPass(gl, ctx) {
   const { tracker } = ctx;
   const program = ctx.enabled ? buildProgram(gl, tracker, { pass: 'depthBounds', vert: 'fullscreen.vert', frag: 'depthTiles.frag', sources: ctx.sources, defines: ctx.defines }) : null;
   const locs = program ? frameLocations(gl, program, ['clDepth', 'clDepthParams', 'clDepthValid']) : {};
-  const vao = tracker.vertexArray();
-  const targets = targetSet(gl, tracker);
+  const shell = passShell(gl, tracker), { targets } = shell;
   // Without a depth the tiles are plain; once written so, frames without a depth skip the pass.
   let plain = false;
 
@@ -43,28 +43,16 @@ export function createDepthBoundsPass(gl, ctx) {
     run(u, depth) {
       if (!program || (!depth && plain)) return;
       plain = !depth;
-      const t = targets.list[0];
-      gl.bindVertexArray(vao);
-      gl.bindFramebuffer(gl.FRAMEBUFFER, t.fb);
-      gl.viewport(0, 0, t.w, t.h);
-      gl.useProgram(program);
-      applyFrame(gl, locs, u);
-      gl.uniform1i(locs.clDepthValid, depth ? 1 : 0);
-      gl.activeTexture(gl.TEXTURE0);
-      gl.bindTexture(gl.TEXTURE_2D, depth ? depth.texture : null);
-      gl.uniform1i(locs.clDepth, 0);
-      // Half a step of the depth buffer each way, and at least 8 float32 ulps at 1: a fragment's
-      // depth rebuilt from its position differs from the rasterized one by a few ulps.
-      gl.uniform4f(locs.clDepthParams, depth ? depth.clearDepth : 1, depth && depth.zeroToOne ? 1 : 0, Math.max(2 ** -((depth ? depth.bits : 16) + 1), 2 ** -21), 0);
-      gl.drawArrays(gl.TRIANGLES, 0, 3);
+      shell.draw(0, program, locs, u, () => {
+        gl.uniform1i(locs.clDepthValid, depth ? 1 : 0);
+        bindTextures(gl, [[locs.clDepth, depth ? depth.texture : null]]);
+        // Half a step of the depth buffer each way, and at least 8 float32 ulps at 1: a fragment's
+        // depth rebuilt from its position differs from the rasterized one by a few ulps.
+        gl.uniform4f(locs.clDepthParams, depth ? depth.clearDepth : 1, depth && depth.zeroToOne ? 1 : 0, Math.max(2 ** -((depth ? depth.bits : 16) + 1), 2 ** -21), 0);
+      });
       gl.bindTexture(gl.TEXTURE_2D, null);
-      gl.bindFramebuffer(gl.FRAMEBUFFER, null);
-      gl.bindVertexArray(null);
+      shell.end();
     },
-    dispose() {
-      targets.release();
-      tracker.release(program);
-      tracker.release(vao);
-    },
+    dispose() { shell.dispose(program); },
   };
 }

@@ -5,9 +5,9 @@
 // with this pass's own quad code (glsl/maskQuad.glsl).
 
 import { buildProgram } from '../gl/program.js';
-import { targetSet } from '../gl/targets.js';
 import { bindTextures } from '../gl/textures.js';
 import { applyFrame, frameLocations } from './frame.js';
+import { passShell } from './fullscreen.js';
 
 /**
  * @param {WebGL2RenderingContext} gl
@@ -22,8 +22,7 @@ export function createLightRasterPass(gl, ctx) {
   });
   const programs = [build(false), build(true)];
   const locs = programs.map((p) => frameLocations(gl, p, ['clBounds', 'clRasterLayout', 'clTarget']));
-  const vao = tracker.vertexArray();
-  const targets = targetSet(gl, tracker);
+  const shell = passShell(gl, tracker), { vao, targets } = shell;
 
   return {
     /** tile-mask atlas texture */
@@ -57,12 +56,8 @@ export function createLightRasterPass(gl, ctx) {
         gl.drawArrays(gl.TRIANGLES, 0, 6 * count);
       });
       gl.disable(gl.BLEND);
-      gl.bindFramebuffer(gl.FRAMEBUFFER, null);
-      gl.bindVertexArray(null);
+      shell.end();
     },
-    dispose() {
-      targets.release();
-      for (const o of [...programs, vao]) tracker.release(o);
-    },
+    dispose() { shell.dispose(...programs); },
   };
 }

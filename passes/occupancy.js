@@ -3,9 +3,9 @@
 // every word of every cluster. With `enabled: false` it keeps 1x1 placeholders and does nothing.
 
 import { buildProgram } from '../gl/program.js';
-import { targetSet } from '../gl/targets.js';
 import { bindTextures } from '../gl/textures.js';
-import { applyFrame, frameLocations } from './frame.js';
+import { frameLocations } from './frame.js';
+import { passShell } from './fullscreen.js';
 
 /**
  * @param {WebGL2RenderingContext} gl
@@ -17,8 +17,7 @@ export function createOccupancyPass(gl, ctx) {
     pass: 'occupancy', vert: 'fullscreen.vert', frag: 'occupancy.frag', sources: ctx.sources, defines: ctx.defines,
   }) : null;
   const locs = program ? frameLocations(gl, program, ['clSource', 'clSourceUp', 'clSplit', 'clOccLayout']) : {};
-  const vao = tracker.vertexArray();
-  const targets = targetSet(gl, tracker);
+  const shell = passShell(gl, tracker), { targets } = shell;
 
   return {
     get tileOcc() { return targets.list[0].tex; },
@@ -40,25 +39,15 @@ export function createOccupancyPass(gl, ctx) {
      */
     run(u, tileMask, sliceMask, sliceLevels, fineSlices) {
       if (!program) return;
-      gl.useProgram(program);
-      applyFrame(gl, locs, u);
-      gl.bindVertexArray(vao);
-      [[tileMask, tileMask, 1 << 30], [sliceMask, sliceLevels, fineSlices]].forEach(([src, up, split], k) => {
-        const t = targets.list[k];
-        gl.bindFramebuffer(gl.FRAMEBUFFER, t.fb);
-        gl.viewport(0, 0, t.w, t.h);
-        bindTextures(gl, [[locs.clSource, /** @type {WebGLTexture} */ (src)], [locs.clSourceUp, /** @type {WebGLTexture} */ (up)]]);
-        gl.uniform1i(locs.clSplit, /** @type {number} */ (split));
+      /** @type {[WebGLTexture, WebGLTexture, number][]} */
+      const levels = [[tileMask, tileMask, 1 << 30], [sliceMask, sliceLevels, fineSlices]];
+      levels.forEach(([src, up, split], k) => shell.draw(k, program, locs, u, (t) => {
+        bindTextures(gl, [[locs.clSource, src], [locs.clSourceUp, up]]);
+        gl.uniform1i(locs.clSplit, split);
         gl.uniform4iv(locs.clOccLayout, t.layout);
-        gl.drawArrays(gl.TRIANGLES, 0, 3);
-      });
-      gl.bindFramebuffer(gl.FRAMEBUFFER, null);
-      gl.bindVertexArray(null);
+      }));
+      shell.end();
     },
-    dispose() {
-      targets.release();
-      tracker.release(program);
-      tracker.release(vao);
-    },
+    dispose() { shell.dispose(program); },
   };
 }

@@ -5,8 +5,9 @@
 // costs its setup).
 
 import { buildProgram } from '../gl/program.js';
-import { targetSet } from '../gl/targets.js';
-import { applyFrame, frameLocations } from './frame.js';
+import { bindTextures } from '../gl/textures.js';
+import { frameLocations } from './frame.js';
+import { passShell } from './fullscreen.js';
 
 /**
  * @param {WebGL2RenderingContext} gl
@@ -16,8 +17,7 @@ export function createSliceLevelsPass(gl, ctx) {
   const { tracker } = ctx;
   const program = buildProgram(gl, tracker, { pass: 'sliceLevels', vert: 'fullscreen.vert', frag: 'sliceLevels.frag', sources: ctx.sources, defines: ctx.defines });
   const locs = frameLocations(gl, program, ['clSliceMask']);
-  const vao = tracker.vertexArray();
-  const targets = targetSet(gl, tracker);
+  const shell = passShell(gl, tracker), { targets } = shell;
   return {
     /** levels 1.. of the slice masks, in the slice-mask atlas's layout (glsl/masks.glsl) */
     get texture() { return targets.list[0].tex; },
@@ -28,23 +28,9 @@ export function createSliceLevelsPass(gl, ctx) {
     },
     /** @param {import('../glsl/frameUniforms.js').FrameUniforms} u @param {WebGLTexture} sliceMask level 0 */
     run(u, sliceMask) {
-      const t = targets.list[0];
-      gl.bindFramebuffer(gl.FRAMEBUFFER, t.fb);
-      gl.viewport(0, 0, t.w, t.h);
-      gl.useProgram(program);
-      applyFrame(gl, locs, u);
-      gl.activeTexture(gl.TEXTURE0);
-      gl.bindTexture(gl.TEXTURE_2D, sliceMask);
-      gl.uniform1i(locs.clSliceMask, 0);
-      gl.bindVertexArray(vao);
-      gl.drawArrays(gl.TRIANGLES, 0, 3);
-      gl.bindVertexArray(null);
-      gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+      shell.draw(0, program, locs, u, () => bindTextures(gl, [[locs.clSliceMask, sliceMask]]));
+      shell.end();
     },
-    dispose() {
-      targets.release();
-      tracker.release(program);
-      tracker.release(vao);
-    },
+    dispose() { shell.dispose(program); },
   };
 }

@@ -6,8 +6,8 @@
 // these: results a few frames old.
 
 import { buildProgram } from '../gl/program.js';
-import { targetSet } from '../gl/targets.js';
-import { applyFrame, frameLocations } from './frame.js';
+import { frameLocations } from './frame.js';
+import { passShell } from './fullscreen.js';
 
 /**
  * @typedef {{maxPerCluster: number, pairs: number, nonEmpty: number, overflowed: number, frame: number, layout: number}} RecordStats
@@ -25,8 +25,7 @@ export function createStatsPass(gl, ctx) {
     return { program, locs: frameLocations(gl, program, ['clRecords', 'clStatsRows', 'clStatsSize']) };
   };
   const programs = [build(true), build(false)];
-  const vao = tracker.vertexArray();
-  const targets = targetSet(gl, tracker);
+  const shell = passShell(gl, tracker), { targets } = shell;
   const pbo = tracker.buffer();
   gl.bindBuffer(gl.PIXEL_PACK_BUFFER, pbo);
   gl.bufferData(gl.PIXEL_PACK_BUFFER, 16, gl.STREAM_READ);
@@ -59,13 +58,7 @@ export function createStatsPass(gl, ctx) {
      */
     run(u, records, frame) {
       if (pending) return;
-      gl.bindVertexArray(vao);
-      programs.forEach(({ program, locs }, k) => {
-        const t = targets.list[k];
-        gl.bindFramebuffer(gl.FRAMEBUFFER, t.fb);
-        gl.viewport(0, 0, t.w, t.h);
-        gl.useProgram(program);
-        applyFrame(gl, locs, u);
+      programs.forEach(({ program, locs }, k) => shell.draw(k, program, locs, u, () => {
         gl.activeTexture(gl.TEXTURE0);
         gl.bindTexture(gl.TEXTURE_2D_ARRAY, records);
         gl.uniform1i(locs.clRecords, 0);
@@ -73,8 +66,7 @@ export function createStatsPass(gl, ctx) {
         gl.bindTexture(gl.TEXTURE_2D, k === 1 ? targets.list[0].tex : null);
         gl.uniform1i(locs.clStatsRows, 1);
         gl.uniform2i(locs.clStatsSize, w, h);
-        gl.drawArrays(gl.TRIANGLES, 0, 3);
-      });
+      }));
       gl.bindTexture(gl.TEXTURE_2D, null);
       gl.activeTexture(gl.TEXTURE0);
       gl.bindTexture(gl.TEXTURE_2D_ARRAY, null);
@@ -85,8 +77,7 @@ export function createStatsPass(gl, ctx) {
       gl.bufferData(gl.PIXEL_PACK_BUFFER, 16, gl.STREAM_READ);
       gl.readPixels(0, 0, 1, 1, gl.RGBA_INTEGER, gl.UNSIGNED_INT, 0); // into the pack buffer: queued, no wait
       gl.bindBuffer(gl.PIXEL_PACK_BUFFER, null);
-      gl.bindFramebuffer(gl.FRAMEBUFFER, null);
-      gl.bindVertexArray(null);
+      shell.end();
       const sync = gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0);
       gl.flush(); // a fence signals only once the commands before it are on their way
       if (sync) pending = { sync, frame, layout: generation };
@@ -105,8 +96,7 @@ export function createStatsPass(gl, ctx) {
       pending = null;
     },
     dispose() {
-      targets.release();
-      for (const o of [...programs.map((p) => p.program), vao, pbo]) tracker.release(o);
+      shell.dispose(...programs.map((p) => p.program), pbo);
       if (pending) { gl.deleteSync(pending.sync); pending = null; }
     },
   };

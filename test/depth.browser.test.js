@@ -7,9 +7,8 @@ import { describe, expect, test } from 'vitest';
 import { createClusteredLighting } from '../src/index.js';
 import { compareLists, makeGrid, referenceCull, viewLights } from '../src/reference/index.js';
 import { plazaLights, plazaMesh } from '../scenes/plaza.js';
-import { addWall, emptyMesh } from '../scenes/geometry.js';
 import { createSceneRenderer } from '../scenes/renderer.js';
-import { camera, compareImages, makeContext, renderPixels } from './helpers/gpu.js';
+import { camera, compareImages, glassOverOpaque, makeContext, renderPixels } from './helpers/gpu.js';
 import { createHarness } from './helpers/harness.js';
 
 /** Mean lights the forward pass walks per fragment: each fragment's cluster count (overflow-free scenes). */
@@ -75,21 +74,11 @@ test('"behind" keeps transparent surfaces in front of the opaque depth right', (
   const cl = createClusteredLighting(gl, { maxLights: 1024, tileSize: 16, slices: 16, depthCulling: 'behind', checkErrors: true });
   cl.setLights(plazaLights(1024, { range: 5 }));
   cl.resize(W, H);
-  const opaque = plazaMesh();
-  const glass = addWall(addWall(emptyMesh(), [0, 2, 24], 10, 4, [0, 0, 1]), [3, 1.5, 18], 6, 3, [0, 0, 1]);
-  const ro = createSceneRenderer(gl, cl, opaque), rg = createSceneRenderer(gl, cl, glass);
-  cl.update({ view: cam.view, projection: cam.projection, depth: cl.depthPrepass(ro.drawDepth(cam.viewProj)) });
-  const draw = (mode) => ({ draw: () => {
-    ro.draw({ viewProj: cam.viewProj, eye: cam.eye, mode });
-    gl.enable(gl.BLEND); gl.blendFunc(gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA); gl.depthMask(false);
-    rg.draw({ viewProj: cam.viewProj, eye: cam.eye, mode, alpha: 0.4, roughness: 0.1 });
-    gl.disable(gl.BLEND); gl.depthMask(true);
-  } });
-  const a = renderPixels(gl, draw(0), {}), b = renderPixels(gl, draw(1), {});
-  expect(compareImages(a, b).diffPixels).toBe(0);
-  expect(compareImages(a, b).litFraction).toBeGreaterThan(0.2);
+  const cmp = glassOverOpaque(gl, cl, plazaMesh(), cam);
+  expect(cmp.diffPixels).toBe(0);
+  expect(cmp.litFraction).toBeGreaterThan(0.2);
   expect(gl.getError()).toBe(gl.NO_ERROR);
-  ro.dispose(); rg.dispose(); cl.dispose();
+  cl.dispose();
 });
 
 test('without a depth this frame, depth culling changes nothing', async () => {

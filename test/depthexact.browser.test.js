@@ -9,9 +9,8 @@ import * as twgl from 'twgl.js';
 import { mat4 } from 'gl-matrix';
 import { createClusteredLighting } from '../src/index.js';
 import { plazaLights, plazaMesh } from '../scenes/plaza.js';
-import { addWall, emptyMesh } from '../scenes/geometry.js';
 import { SCENE_VERT, createSceneRenderer } from '../scenes/renderer.js';
-import { compareImages, makeContext, renderPixels } from './helpers/gpu.js';
+import { compareImages, glassOverOpaque, makeContext, renderPixels } from './helpers/gpu.js';
 
 const W = 96, H = 64;
 
@@ -155,18 +154,9 @@ test('transparent panes the pre-pass did not see: their fragments walk the masks
   const cl = createClusteredLighting(gl, { maxLights: 1024, tileSize: 8, slices: 16, checkErrors: true });
   cl.setLights(s.lights);
   cl.resize(W, H);
-  const glass = addWall(addWall(emptyMesh(), [0, 2, 24], 10, 4, [0, 0, 1]), [3, 1.5, 18], 6, 3, [0, 0, 1]);
-  const ro = createSceneRenderer(gl, cl, s.mesh), rg = createSceneRenderer(gl, cl, glass);
-  cl.update({ view: s.view, projection: s.projection, depth: cl.depthPrepass(ro.drawDepth(s.viewProj)) });
-  const draw = (/** @type {number} */ mode) => ({ draw: () => {
-    ro.draw({ viewProj: s.viewProj, eye: s.eye, mode });
-    gl.enable(gl.BLEND); gl.blendFunc(gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA); gl.depthMask(false);
-    rg.draw({ viewProj: s.viewProj, eye: s.eye, mode, alpha: 0.4, roughness: 0.1 });
-    gl.disable(gl.BLEND); gl.depthMask(true);
-  } });
-  const a = renderPixels(gl, draw(0), {}), b = renderPixels(gl, draw(1), {});
-  expect(compareImages(a, b).diffPixels).toBe(0);
-  expect(compareImages(a, b).litFraction).toBeGreaterThan(0.2);
+  const cmp = glassOverOpaque(gl, cl, s.mesh, s);
+  expect(cmp.diffPixels).toBe(0);
+  expect(cmp.litFraction).toBeGreaterThan(0.2);
   expect(gl.getError()).toBe(gl.NO_ERROR);
-  ro.dispose(); rg.dispose(); cl.dispose();
+  cl.dispose();
 });

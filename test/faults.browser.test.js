@@ -4,7 +4,7 @@ import { expect, test } from 'vitest';
 import { CapabilityError, ShaderError, StateError, createClusteredLighting } from '../src/index.js';
 import { plazaLights, plazaMesh } from '../scenes/plaza.js';
 import { createSceneRenderer } from '../scenes/renderer.js';
-import { camera, compareImages, makeContext, renderPixels } from './helpers/gpu.js';
+import { camera, compareImages, makeContext, plazaFrame, renderPixels } from './helpers/gpu.js';
 
 const W = 64, H = 48;
 const cam = camera({ eye: [0, 12, 40], target: [0, 0, 0], aspect: W / H });
@@ -51,11 +51,8 @@ const once = (target, name) => new Promise((r) => target.addEventListener(name, 
 test('context loss and restore: every resource is rebuilt and the next frame equals the one before', async () => {
   const { gl, canvas } = makeContext(W, H);
   const cl = createClusteredLighting(gl, { maxLights: 1024, checkErrors: true });
-  cl.setLights(plazaLights(1024));
-  cl.resize(W, H);
-  cl.update(CAM);
-  let r = createSceneRenderer(gl, cl, plazaMesh());
-  const before = renderPixels(gl, r, { viewProj: cam.viewProj, eye: cam.eye });
+  const first = plazaFrame(gl, cl, cam, W, H), before = first.before;
+  let r = first.renderer;
   const liveBefore = cl.info.liveObjects;
   const ext = gl.getExtension('WEBGL_lose_context');
   const lost = once(canvas, 'webglcontextlost');

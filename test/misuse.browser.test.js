@@ -6,7 +6,7 @@ import { describe, expect, test } from 'vitest';
 import { ShaderError, StateError, createClusteredLighting } from '../src/index.js';
 import { plazaLights, plazaMesh } from '../scenes/plaza.js';
 import { createSceneRenderer } from '../scenes/renderer.js';
-import { camera, compareImages, makeContext, renderPixels } from './helpers/gpu.js';
+import { camera, compareImages, makeContext, plazaFrame, renderPixels } from './helpers/gpu.js';
 
 const W = 48, H = 32;
 const cam = camera({ eye: [0, 12, 40], target: [0, 0, 0], aspect: W / H });
@@ -196,11 +196,7 @@ describe('memory budget', () => {
     console.log(`default options at 8192 x 8192: ${auto.info.grid.tileSize} px tiles, ${(auto.info.memory.total / 2 ** 20).toFixed(1)} MB`);
     auto.dispose();
     const cl = createClusteredLighting(gl, { tileSize: 16, checkErrors: true });
-    cl.setLights(plazaLights(1024));
-    cl.resize(W, H);
-    cl.update(CAM);
-    const r = createSceneRenderer(gl, cl, plazaMesh());
-    const before = renderPixels(gl, r, { viewProj: cam.viewProj, eye: cam.eye });
+    const { renderer: r, before } = plazaFrame(gl, cl, cam, W, H);
     const grid = cl.info.grid, memory = cl.info.memory;
     expect(cl.info.memoryBudgetMB).toBe(256);
     const err = thrown(() => cl.resize(8192, 8192));

@@ -1,5 +1,8 @@
 // Browser-side test helpers: contexts, cameras, rendering to pixels, image comparison.
 import { mat4 } from 'gl-matrix';
+import { addWall, emptyMesh } from '../../scenes/geometry.js';
+import { plazaLights, plazaMesh } from '../../scenes/plaza.js';
+import { createSceneRenderer } from '../../scenes/renderer.js';
 
 /** @type {WebGL2RenderingContext[]} */
 const contexts = [];
@@ -84,4 +87,40 @@ export function countingContext(gl) {
     gl: /** @type {WebGL2RenderingContext} */ (proxy), calls, args,
     reset: () => { calls.clear(); args.clear(); }, total: () => [...calls.values()].reduce((a, b) => a + b, 0),
   };
+}
+
+/**
+ * Glass over an opaque scene (two blended panes the depth pre-pass does not see, drawn after the
+ * opaque geometry with depth writes off), clustered (mode 0) against brute force (mode 1), with
+ * the lists made from the opaque depth: the transparency tests of depth-aware culling.
+ * @param {WebGL2RenderingContext} gl @param {any} cl a clustered lighting, lights set and sized
+ * @param {any} opaque the opaque mesh @param {{view: any, projection: any, viewProj: any, eye: number[]}} cam
+ */
+export function glassOverOpaque(gl, cl, opaque, cam) {
+  const glass = addWall(addWall(emptyMesh(), [0, 2, 24], 10, 4, [0, 0, 1]), [3, 1.5, 18], 6, 3, [0, 0, 1]);
+  const ro = createSceneRenderer(gl, cl, opaque), rg = createSceneRenderer(gl, cl, glass);
+  cl.update({ view: cam.view, projection: cam.projection, depth: cl.depthPrepass(ro.drawDepth(cam.viewProj)) });
+  const draw = (/** @type {number} */ mode) => ({ draw: () => {
+    ro.draw({ viewProj: cam.viewProj, eye: cam.eye, mode });
+    gl.enable(gl.BLEND); gl.blendFunc(gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA); gl.depthMask(false);
+    rg.draw({ viewProj: cam.viewProj, eye: cam.eye, mode, alpha: 0.4, roughness: 0.1 });
+    gl.disable(gl.BLEND); gl.depthMask(true);
+  } });
+  const cmp = compareImages(renderPixels(gl, draw(0), {}), renderPixels(gl, draw(1), {}));
+  ro.dispose(); rg.dispose();
+  return cmp;
+}
+
+/**
+ * The plaza's 1,024 lights set, sized and updated, and one frame of them rendered: the "frame
+ * before" of the tests that do something to the module and then expect that frame again.
+ * @param {WebGL2RenderingContext} gl @param {any} cl @param {{view: any, projection: any, viewProj: any, eye: number[]}} cam
+ * @param {number} w @param {number} h
+ */
+export function plazaFrame(gl, cl, cam, w, h) {
+  cl.setLights(plazaLights(1024));
+  cl.resize(w, h);
+  cl.update({ view: cam.view, projection: cam.projection });
+  const renderer = createSceneRenderer(gl, cl, plazaMesh());
+  return { renderer, before: renderPixels(gl, renderer, { viewProj: cam.viewProj, eye: cam.eye }) };
 }
