@@ -163,6 +163,9 @@ export function createPipeline(gl, tracker, o) {
         }
       });
       if (made.masks) step('occupancy', () => occupancy.run(frame.uniforms, raster.tileMask, raster.sliceMask, levels.texture, l.fineSlices));
+      // The CPU's records feed the same statistics, so that an automatic capacity follows them too.
+      if (o.stats && !stats.busy) step('stats', () => stats.run(frame.uniforms, /** @type {WebGLTexture} */ (compact.texture), frames));
+      frames++;
       timers.end();
     },
     dispose() {

@@ -3,7 +3,7 @@
 // statistics the GPU reduces every frame and hands back a few frames later (passes/stats.js): no
 // readback waits, and a decision never depends on the frame it is applied to. Every grid gives
 // exact lists; the controller only trades compaction work against shading work.
-//   tile size  round((width * height)^(1/4)) pixels, within [4, 64]: 16 at 320x180, 31 at
+//   tile size  round((width * height)^(1/4)) pixels, within [4, 64]: 15 at 320x180, 31 at
 //              1280x720. Measured (npm run profile, plaza, depth pre-pass, Chromium/SwiftShader):
 //              at 320x180, 4,096 lights, frames of 177/175/169/170 ms at 8/12/16/24 px tiles;
 //              16,384 lights 847/733/742 ms at 8/16/32 px; 1,024 lights 67/59/65 ms; at 1280x720,

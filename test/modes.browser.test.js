@@ -38,6 +38,27 @@ describe('culling "cpu"', () => {
     r.dispose(); cl.dispose();
   });
 
+  test('the automatic capacity follows the CPU lists too: no cluster overflows once it has grown', async () => {
+    const { gl } = makeContext(W, H);
+    const cl = createClusteredLighting(gl, { maxLights: 4096, tileSize: 16, culling: 'cpu', checkErrors: true });
+    cl.setLights(plazaLights(4096));
+    cl.resize(W, H);
+    const start = cl.capacity;
+    for (let f = 0; f < 120 && cl.capacity === start; f++) { // statistics come back frames later
+      const c = camera({ eye: [f * 0.001, 12, 40], target: [0, 0, 0], aspect: W / H });
+      cl.update({ view: c.view, projection: c.projection });
+      await new Promise((r) => setTimeout(r, 20));
+    }
+    const c = camera({ eye: [0, 12.5, 40], target: [0, 0, 0], aspect: W / H });
+    cl.update({ view: c.view, projection: c.projection });
+    const got = await cl.readClusters();
+    console.log(`cpu culling, 4,096 plaza lights: capacity ${start} -> ${cl.capacity}, fullest cluster ${got.stats.maxPerCluster}, overflowed ${got.stats.overflowed}`);
+    expect(cl.capacity).toBeGreaterThan(start);
+    expect(got.stats.overflowed).toBe(0);
+    expect(gl.getError()).toBe(gl.NO_ERROR);
+    cl.dispose();
+  });
+
   test('refuses GPU-resident lights, by name', () => {
     const { gl } = makeContext(8, 8);
     const cl = createClusteredLighting(gl, { maxLights: 8, culling: 'cpu' });
