@@ -48,7 +48,7 @@ export function createApp({ canvas, gl, state, notify }) {
     const clKey = [state.tile, state.slices, state.capacity, state.mask, maxLightsFor(state.lights)].join();
     if (built.cl !== clKey || !cl) {
       const next = createClusteredLighting(gl, {
-        maxLights: maxLightsFor(state.lights), tileSize: state.tile, slices: state.slices, maxLightsPerCluster: state.capacity,
+        maxLights: maxLightsFor(state.lights), tileSize: state.tile || 'auto', slices: state.slices, maxLightsPerCluster: state.capacity || 'auto',
         maskFormat: state.mask, gpuTimers: true,
       });
       try {
@@ -159,7 +159,7 @@ export function createApp({ canvas, gl, state, notify }) {
       gl.bindFramebuffer(gl.FRAMEBUFFER, null);
       drawView(state.view, state.mode, cam);
     }
-    if (state.grid) overlays.drawGrid(state.tile);
+    if (state.grid) overlays.drawGrid(c.info.grid?.tileSize ?? 16); // the tile size in use ('auto' included)
     if (state.volumes) overlays.drawVolumes(/** @type {WebGLTexture} */ (c.uniforms.clLights), cam.viewProj, L.count); // never null once c.update() ran (above)
     shadeTimer.end();
     const t3 = performance.now();

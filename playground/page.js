@@ -69,6 +69,7 @@ export function sliceDepths(app, s) {
   if (s.view !== 'slices' || !app.size[0]) return [];
   const scene = SCENES[s.scene];
   const { projection } = cameraMatrices(s, app.size[0] / app.size[1], scene);
-  const g = makeGrid({ width: app.size[0], height: app.size[1], tileSize: s.tile, slices: s.slices, near: scene.near, far: scene.far, sliceNear: null, projection });
+  // the slice depths do not depend on the tile size (0: automatic)
+  const g = makeGrid({ width: app.size[0], height: app.size[1], tileSize: s.tile || 16, slices: s.slices, near: scene.near, far: scene.far, sliceNear: null, projection });
   return Array.from({ length: s.slices }, (_, i) => sliceDepthRange(g, i));
 }

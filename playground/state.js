@@ -30,9 +30,11 @@ export const SCHEMA = {
   markers: { type: 'bool', def: true },
   seed: { type: 'int', min: 0, max: 2 ** 31 - 1, def: 1234 },
   mode: { type: 'enum', values: ['gpu', 'cpu', 'brute'], def: 'gpu' },
-  tile: { type: 'int', min: 4, max: 512, def: 32 },
-  slices: { type: 'int', min: 1, max: 256, def: 24 },
-  capacity: { type: 'int', min: 1, max: 126, def: 126 },
+  // The library's defaults (docs/guide.md, "Choosing options"): 0 is 'auto' for the tile size and
+  // the record capacity; 1,021 is the capacity every WebGL2 device allows.
+  tile: { type: 'int', min: 0, max: 512, def: 0 },
+  slices: { type: 'int', min: 1, max: 256, def: 16 },
+  capacity: { type: 'int', min: 0, max: 1021, def: 0 },
   mask: { type: 'enum', values: ['auto', 'float', 'rgba8'], def: 'auto' },
   view: { type: 'enum', values: ['lit', 'heat', 'slices', 'overflow', 'reach', 'diff'], def: 'lit' },
   reach: { type: 'enum', values: ['ratio', 'evaluated', 'reach'], def: 'ratio' },

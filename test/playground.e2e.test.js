@@ -74,6 +74,7 @@ describe('playground', () => {
     expect(s.distinct).toBeGreaterThan(300);
     const st = await page.evaluate(() => /** @type {any} */ (window).__playground.state);
     expect([st.scene, st.lights, st.mode, st.view]).toEqual(['plaza', 2048, 'gpu', 'lit']);
+    expect([st.tile, st.slices, st.capacity]).toEqual([0, 16, 0]); // the library's defaults: automatic tile size and capacity
     // the stats panel fills in from the asynchronous readback
     await page.waitForFunction(() => /lights per cluster: mean [\d.]+/.test(document.getElementById('stats')?.textContent || ''), null, { timeout: 30_000 });
     expect(await page.locator('#stats').textContent()).toMatch(/GPU memory: .* = [\d.]+ MB/);
@@ -229,7 +230,7 @@ describe('playground', () => {
 
   test('every notice and the context-lost screen are readable: on top of the controls panel, none dropped', async () => {
     // A wide window opens the panel at the right, full height: the notices used to sit under it, and only 4 were kept.
-    const bad = '&lights=many&tile=0&slices=lots&mask=r32&fov=500&exposure=-1&nonsense=1';
+    const bad = '&lights=many&tile=9999&slices=lots&mask=r32&fov=500&exposure=-1&nonsense=1';
     const page = await open(`?frames=1&res=1${bad}`, { viewport: { width: 900, height: 560 } });
     const notices = await page.evaluate(() => /** @type {any} */ (window).__playground.notices);
     expect(notices.length).toBe(7);
