@@ -15,8 +15,8 @@
 // instead (a superset, ascending: exact, slower) where the record cannot serve it: the cluster
 // holds more lights than the record (overflow), or, with depth-aware culling, the fragment lies
 // in front of the depths its tile's lists serve (a surface the depth did not see, in front of
-// the opaque one). A fragment behind them is hidden by the opaque surface at its pixel: it takes
-// the tile's last list (tiles.glsl clClusterSlot).
+// the opaque one). A fragment behind them, in a tile whose every pixel shows geometry, is hidden
+// by the opaque surface at its pixel: it takes the tile's last list (tiles.glsl clClusterSlot).
 #include "common"
 #include "grid"
 #include "lights"

@@ -27,18 +27,18 @@ float clViewDepthOf(float depth) {
   return d > 0.0 && d < 3.0e38 ? d : 3.0e38;
 }
 
-uvec4 clEncodeTile(float lo, float hi) {
+uvec4 clEncodeTile(float lo, float hi, bool covered) {
   if (!(lo <= hi)) return uvec4(floatBitsToUint(3.0e38), floatBitsToUint(0.0), 0u, 0u);
   int s0 = clFineSliceOfDepth(lo), s1 = hi >= 3.0e38 ? clFineSlices() - 1 : clFineSliceOfDepth(hi);
   int m = 0;
   while ((s1 >> m) - (s0 >> m) + 1 > clGrid.z) m++;
   int n = (s1 >> m) - (s0 >> m) + 1;
-  return uvec4(floatBitsToUint(lo), floatBitsToUint(hi), uint(s0) | (uint(s1) << 12) | (uint(m) << 24), uint(n));
+  return uvec4(floatBitsToUint(lo), floatBitsToUint(hi), uint(s0) | (uint(s1) << 12) | (uint(m) << 24) | (covered ? 0x40000000u : 0u), uint(n));
 }
 
 void main() {
   ivec2 t = ivec2(gl_FragCoord.xy);
-  if (clDepthValid == 0) { clTileOut = clEncodeTile(0.0, 3.0e38); return; }
+  if (clDepthValid == 0) { clTileOut = clEncodeTile(0.0, 3.0e38, false); return; }
   ivec2 p0 = t * clGrid.w;
   ivec2 p1 = min(p0 + clGrid.w, ivec2(clScreen.xy));
   float lo = 3.0e38, hi = 0.0;
@@ -58,8 +58,8 @@ void main() {
   // and the depth itself, relative 2^-20 each.
   float slack = (length(clView[3].xyz) + hi) * (1.0 / 1048576.0);
 #if CL_DEPTH_CULLING == 1
-  clTileOut = clEncodeTile(0.0, empty ? 3.0e38 : hi + slack);
+  clTileOut = clEncodeTile(0.0, empty ? 3.0e38 : hi + slack, !empty);
 #else
-  clTileOut = clEncodeTile(max(0.0, lo - slack), hi >= 3.0e38 ? hi : hi + slack);
+  clTileOut = clEncodeTile(max(0.0, lo - slack), hi >= 3.0e38 ? hi : hi + slack, !empty);
 #endif
 }

@@ -107,7 +107,7 @@ export function decodeTiles(words, tiles) {
   const f = new Float32Array(words.buffer, words.byteOffset, words.length);
   return Array.from({ length: tiles }, (_, t) => {
     const z = words[4 * t + 2], hi = f[4 * t + 1];
-    return { lo: f[4 * t], hi: hi >= 3e38 ? Infinity : hi, s0: z & 0xfff, s1: (z >> 12) & 0xfff, m: z >>> 24, n: words[4 * t + 3] };
+    return { lo: f[4 * t], hi: hi >= 3e38 ? Infinity : hi, s0: z & 0xfff, s1: (z >> 12) & 0xfff, m: (z >>> 24) & 0x3f, n: words[4 * t + 3] };
   });
 }
 

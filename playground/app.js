@@ -149,7 +149,10 @@ export function createApp({ canvas, gl, state, notify }) {
     if (state.gpuLights) gpu.run(t);
     else if (lightsDirty || (state.animate && t !== last.time)) { last.lightWrites = animateOnCpu(L, t, c); lightsDirty = false; }
     const t1 = performance.now();
-    c.update({ view: cam.view, projection: cam.projection });
+    // The fast path of the README: the module's depth pre-pass of the opaque parts, then update()
+    // with that depth (depth-aware culling, 'auto'). The CPU culler knows no depth.
+    const depth = state.mode === 'gpu' ? c.depthPrepass(renderer.drawDepth(cam.viewProj)) : null;
+    c.update(depth ? { view: cam.view, projection: cam.projection, depth } : { view: cam.view, projection: cam.projection });
     const t2 = performance.now();
     shadeTimer.begin();
     if (state.view === 'diff') {

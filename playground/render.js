@@ -39,6 +39,9 @@ export function createRenderer(gl) {
   let programs = null;
   const define = `#define PL_LIGHTS_PER_ROW ${LIGHTS_PER_ROW}\n#define PL_LIGHT_TEXELS ${LIGHT_TEXELS}\n`;
   const markers = program(gl, 'markers (playground/glsl/markers.vert)', [MARKERS_VS.replace('precision highp float;', `precision highp float;\n${define}`), MARKERS_FS]);
+  // The depth pre-pass (cl.depthPrepass): the opaque parts only, through the same vertex shader
+  // as the shading, so that the depth is that of the surfaces the forward pass draws.
+  const depthOnly = program(gl, 'depth pre-pass (playground/glsl/scene.vert)', [SCENE_VS, '#version 300 es\nprecision highp float;\nout vec4 o;\nvoid main() { o = vec4(0.0); }']);
 
   /** @param {twgl.ProgramInfo} pi @param {Record<string, any>} u @param {boolean} transparent @param {number[]} eye */
   function drawParts(pi, u, transparent, eye) {
@@ -95,6 +98,24 @@ export function createRenderer(gl) {
     },
 
     /**
+     * A depth-only draw of the opaque parts, for `cl.depthPrepass(renderer.drawDepth(viewProj))`:
+     * glass is left out, so its fragments in front of the opaque depth walk the masks (exact).
+     * @param {ArrayLike<number>} viewProj
+     */
+    drawDepth(viewProj) {
+      return () => {
+        gl.useProgram(depthOnly.program);
+        twgl.setUniforms(depthOnly, { uViewProj: viewProj });
+        for (const p of parts) {
+          if ((p.part.alpha ?? 1) < 1) continue;
+          gl.bindVertexArray(p.vao);
+          gl.drawArrays(gl.TRIANGLES, 0, p.count);
+        }
+        gl.bindVertexArray(null);
+      };
+    },
+
+    /**
      * Draw the scene into the bound framebuffer (already cleared).
      * @param {{viewProj: ArrayLike<number>, eye: number[], exposure: number, cl: any, view: string, mode: string,
      *          reach: string, heatMax: number, markers: boolean, lightCount: number, pixelScale: number}} f
@@ -128,6 +149,7 @@ export function createRenderer(gl) {
       this.setScene([]);
       if (programs) { gl.deleteProgram(programs.forward.program); gl.deleteProgram(programs.debug.program); }
       gl.deleteProgram(markers.program);
+      gl.deleteProgram(depthOnly.program);
       programs = null;
     },
   };

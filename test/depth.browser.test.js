@@ -7,6 +7,7 @@ import { describe, expect, test } from 'vitest';
 import { createClusteredLighting } from '../src/index.js';
 import { compareLists, makeGrid, referenceCull, viewLights } from '../src/reference/index.js';
 import { plazaLights, plazaMesh } from '../scenes/plaza.js';
+import { addBox } from '../scenes/geometry.js';
 import { createSceneRenderer } from '../scenes/renderer.js';
 import { camera, compareImages, glassOverOpaque, makeContext, renderPixels } from './helpers/gpu.js';
 import { createHarness } from './helpers/harness.js';
@@ -66,6 +67,26 @@ describe.each(['behind', 'range'])('depthCulling "%s"', (mode) => {
     expect(gl.getError()).toBe(gl.NO_ERROR);
     r.dispose(); rp.dispose(); cl.dispose(); plain.dispose();
   });
+});
+
+test('glass in front of the sky (pixels without geometry in the depth) is shaded right in every mode', () => {
+  // A fragment behind its tile's depths is hidden only where its own pixel shows geometry: glass
+  // seen against the sky lies beyond the tile's depths and is visible (a tile with such pixels
+  // must walk the masks there, not take its last list).
+  const cam = camera({ eye: [0, 0.5, 30], target: [0, 8, 20], aspect: W / H });
+  for (const depthCulling of /** @type {const} */ (['auto', 'behind'])) {
+    const { gl } = makeContext(W, H);
+    const cl = createClusteredLighting(gl, { maxLights: 1024, tileSize: 16, slices: 16, depthCulling, checkErrors: true });
+    cl.setLights(plazaLights(1024, { range: 5 }));
+    cl.resize(W, H);
+    // a thin post 2 m from the eye: its tiles' depths end there, the glass behind it is 4-8 m away
+    const cmp = glassOverOpaque(gl, cl, addBox(plazaMesh(), [0.3, 3, 28], [0.15, 6, 0.15]), cam);
+    console.log(`glass against the sky, depthCulling ${depthCulling}: ${cmp.diffPixels} px differ from brute force, lit ${(100 * cmp.litFraction).toFixed(1)} %`);
+    expect(cmp.diffPixels).toBe(0);
+    expect(cmp.litFraction).toBeGreaterThan(0.05);
+    expect(gl.getError()).toBe(gl.NO_ERROR);
+    cl.dispose();
+  }
 });
 
 test('"behind" keeps transparent surfaces in front of the opaque depth right', () => {
