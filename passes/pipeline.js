@@ -93,6 +93,10 @@ export function createPipeline(gl, tracker, o) {
     gl.texSubImage2D(gl.TEXTURE_2D, 0, 0, 0, w, h, format, type, data);
     gl.bindTexture(gl.TEXTURE_2D, null);
   }
+  /** This frame's records (GPU- or CPU-made alike) into the statistics, unless a readback is in flight. @param {import('../glsl/frameUniforms.js').FrameUniforms} u */
+  function recordStats(u) {
+    if (o.stats && !stats.busy) step('stats', () => stats.run(u, /** @type {WebGLTexture} */ (compact.texture), frames));
+  }
   /** Every layer of the records (CPU lists: layer-major uints, passes/layout.js). @param {Uint32Array} layers */
   function uploadRecords(layers) {
     const l = /** @type {import('./layout.js').Layout} */ (layout);
@@ -141,7 +145,7 @@ export function createPipeline(gl, tracker, o) {
           tileMask: raster.tileMask, sliceMask: raster.sliceMask, sliceLevels: levels.texture, tileOcc: occupancy.tileOcc, sliceOcc: occupancy.sliceOcc,
           bounds: bounds.texture, tiles: depthPass.tiles,
         }));
-        if (o.stats && !stats.busy) step('stats', () => stats.run(u, /** @type {WebGLTexture} */ (compact.texture), frames));
+        recordStats(u);
       }
       frames++;
       timers.end();
@@ -163,8 +167,7 @@ export function createPipeline(gl, tracker, o) {
         }
       });
       if (made.masks) step('occupancy', () => occupancy.run(frame.uniforms, raster.tileMask, raster.sliceMask, levels.texture, l.fineSlices));
-      // The CPU's records feed the same statistics, so that an automatic capacity follows them too.
-      if (o.stats && !stats.busy) step('stats', () => stats.run(frame.uniforms, /** @type {WebGLTexture} */ (compact.texture), frames));
+      recordStats(frame.uniforms); // an automatic capacity follows the CPU's lists too
       frames++;
       timers.end();
     },

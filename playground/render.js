@@ -5,6 +5,7 @@
 
 import * as twgl from 'twgl.js';
 import { LIGHT_TEXELS, LIGHTS_PER_ROW } from 'webgl-clustered-lights';
+import { DEPTH_FRAG } from '../scenes/renderer.js';
 import { HEAT_GLSL } from './legend.js';
 import DEBUG_FS from './glsl/debug.frag?raw';
 import FORWARD_FS from './glsl/forward.frag?raw';
@@ -41,7 +42,7 @@ export function createRenderer(gl) {
   const markers = program(gl, 'markers (playground/glsl/markers.vert)', [MARKERS_VS.replace('precision highp float;', `precision highp float;\n${define}`), MARKERS_FS]);
   // The depth pre-pass (cl.depthPrepass): the opaque parts only, through the same vertex shader
   // as the shading, so that the depth is that of the surfaces the forward pass draws.
-  const depthOnly = program(gl, 'depth pre-pass (playground/glsl/scene.vert)', [SCENE_VS, '#version 300 es\nprecision highp float;\nout vec4 o;\nvoid main() { o = vec4(0.0); }']);
+  const depthOnly = program(gl, 'depth pre-pass (playground/glsl/scene.vert)', [SCENE_VS, DEPTH_FRAG]);
 
   /** @param {twgl.ProgramInfo} pi @param {Record<string, any>} u @param {boolean} transparent @param {number[]} eye */
   function drawParts(pi, u, transparent, eye) {
