@@ -41,7 +41,7 @@ struct ClCursor {
   uint words;
   int word;
   int chan;
-  uvec4 bits;
+  uvec4 bits;     // the record's current layer (record walk), the mask word's bits (mask walk)
 };
 
 // The cell of a shaded point: tile, fine slice, the cluster slot in the tile (-1: no list) and
@@ -62,8 +62,6 @@ ClCell clCellOf(vec2 fragCoord, vec3 position) {
 // The fragment's depth step in a record whose first texel is h.
 uint clStepIn(uvec4 h, float d) { return clDepthStep(d, uintBitsToFloat(h.y), uintBitsToFloat(h.z)); }
 
-uint clRecordWord(ivec2 record, int u) { return texelFetch(clRecords, ivec3(record, u >> 2), 0)[u & 3]; }
-
 ClCursor clBegin(vec2 fragCoord, vec3 position) {
   ClCursor c;
   ClCell cell = clCellOf(fragCoord, position);
@@ -81,14 +79,16 @@ ClCursor clBegin(vec2 fragCoord, vec3 position) {
   c.words = 0u;
   c.word = 0;
   c.chan = 4;
-  c.bits = uvec4(0u);
+  c.bits = h; // entry 0 is in the header's layer
   return c;
 }
 
 bool clNext(inout ClCursor c) {
   if (!c.overflow) {
     while (c.k < c.count) {
-      uint e = clRecordWord(c.record, clRecordUint(c.k++));
+      int u = clRecordUint(c.k++);
+      if ((u & 3) == 0) c.bits = texelFetch(clRecords, ivec3(c.record, u >> 2), 0); // the next layer: one fetch per 4 entries
+      uint e = c.bits[u & 3];
       if (clEntryHolds(e, c.step)) { c.light = clEntryLight(e); return true; }
     }
     return false;
@@ -129,8 +129,8 @@ bool clNext(inout ClCursor c) {
 }
 
 // Light i at a prepared surface (clPrepare). Fetches the light's first texel and tests the range
-// before the other two: most candidates of a list (and nearly all lights of the brute-force loop)
-// end there. The shading loops below prepare the surface once, not once per light (measured:
+// before the others (the third, the cone, only for a spot): most candidates of a list (and
+// nearly all lights of the brute-force loop) end there. The shading loops below prepare the surface once, not once per light (measured:
 // the forward pass 12-15 % faster in SwiftShader, with pow() gone from the Fresnel term).
 vec3 clShadeIndexAt(ClShading s, int i) {
   ivec2 p = clLightTexel(i);
@@ -139,7 +139,10 @@ vec3 clShadeIndexAt(ClShading s, int i) {
   float d2 = dot(toL, toL);
   if (!(d2 < a.w * a.w)) return vec3(0.0);
   vec4 b = texelFetch(clLights, p + ivec2(1, 0), 0);
-  vec4 c = texelFetch(clLights, p + ivec2(2, 0), 0);
+  vec4 c = vec4(0.0);
+#if CL_SPOTS
+  if (clIsSpot(b.w)) c = texelFetch(clLights, p + ivec2(2, 0), 0); // a point light has no cone to fetch
+#endif
   return clShadeInRange(s, ClLight(a.xyz, a.w, b.xyz, b.w, c.xyz, c.w), toL, d2);
 }
 // Light i at surface s (for loops of your own over clBegin/clNext; prepare once and call
@@ -184,11 +187,21 @@ vec3 clShade(ClSurface s) {
 #endif
     return sum;
   }
-  for (int k = 0; k < count; k++) {
-    int u = clRecordUint(k);
-    if ((u & 3) == 0) t = texelFetch(clRecords, ivec3(rec, u >> 2), 0); // next layer
-    uint e = t[u & 3];
-    if (clEntryHolds(e, z)) sum += clShadeIndexAt(p, clEntryLight(e));
+  // Four entries a layer, each from a fixed channel: one entry a step, the channel picked by a
+  // variable, cost 9-10 ms more of a 95-105 ms forward pass in SwiftShader (4,096 plaza lights,
+  // 320x180). Entry 0 shares the header's layer; entries 4l - 3 .. 4l fill layer l. Channels past
+  // the count are not read (they may hold an earlier frame's entries).
+#if CL_RECORD_HEADER_UINTS != 3
+#error clShade takes entry 0 from the header's layer (passes/layout.js RECORD_HEADER_UINTS)
+#endif
+  if (count > 0 && clEntryHolds(t.w, z)) sum += clShadeIndexAt(p, clEntryLight(t.w));
+  for (int l = 1; 4 * l - 3 < count; l++) {
+    uvec4 q = texelFetch(clRecords, ivec3(rec, l), 0);
+    int n = count - (4 * l - 3);
+    if (clEntryHolds(q.x, z)) sum += clShadeIndexAt(p, clEntryLight(q.x));
+    if (n > 1 && clEntryHolds(q.y, z)) sum += clShadeIndexAt(p, clEntryLight(q.y));
+    if (n > 2 && clEntryHolds(q.z, z)) sum += clShadeIndexAt(p, clEntryLight(q.z));
+    if (n > 3 && clEntryHolds(q.w, z)) sum += clShadeIndexAt(p, clEntryLight(q.w));
   }
   return sum;
 }
