@@ -79,7 +79,7 @@ ClCursor clBegin(vec2 fragCoord, vec3 position) {
   c.words = 0u;
   c.word = 0;
   c.chan = 4;
-  c.bits = h; // entry 0 is in the header's layer
+  c.bits = h.wxyz; // the record walk takes channel x and rotates (see clShade); entry 0 is the header layer's last channel
   return c;
 }
 
@@ -88,7 +88,8 @@ bool clNext(inout ClCursor c) {
     while (c.k < c.count) {
       int u = clRecordUint(c.k++);
       if ((u & 3) == 0) c.bits = texelFetch(clRecords, ivec3(c.record, u >> 2), 0); // the next layer: one fetch per 4 entries
-      uint e = c.bits[u & 3];
+      uint e = c.bits.x;
+      c.bits = c.bits.yzwx;
       if (clEntryHolds(e, c.step)) { c.light = clEntryLight(e); return true; }
     }
     return false;
@@ -187,21 +188,21 @@ vec3 clShade(ClSurface s) {
 #endif
     return sum;
   }
-  // Four entries a layer, each from a fixed channel: one entry a step, the channel picked by a
-  // variable, cost 9-10 ms more of a 95-105 ms forward pass in SwiftShader (4,096 plaza lights,
-  // 320x180). Entry 0 shares the header's layer; entries 4l - 3 .. 4l fill layer l. Channels past
-  // the count are not read (they may hold an earlier frame's entries).
+  // Entries come from the current layer's first channel, the layer rotated after each: the
+  // channel picked by a variable (t[u & 3]) cost 9-10 ms more of a 100-120 ms forward pass in
+  // SwiftShader (4,096 plaza lights, 320x180); four fixed channels a step (unrolled) cost 3-5 ms
+  // more at 256 lights (five copies of the shading code). Entry 0 is the header layer's last
+  // channel (the header is CL_RECORD_HEADER_UINTS = 3 uints).
 #if CL_RECORD_HEADER_UINTS != 3
-#error clShade takes entry 0 from the header's layer (passes/layout.js RECORD_HEADER_UINTS)
+#error clShade takes entry 0 from the header layer's last channel (passes/layout.js RECORD_HEADER_UINTS)
 #endif
-  if (count > 0 && clEntryHolds(t.w, z)) sum += clShadeIndexAt(p, clEntryLight(t.w));
-  for (int l = 1; 4 * l - 3 < count; l++) {
-    uvec4 q = texelFetch(clRecords, ivec3(rec, l), 0);
-    int n = count - (4 * l - 3);
-    if (clEntryHolds(q.x, z)) sum += clShadeIndexAt(p, clEntryLight(q.x));
-    if (n > 1 && clEntryHolds(q.y, z)) sum += clShadeIndexAt(p, clEntryLight(q.y));
-    if (n > 2 && clEntryHolds(q.z, z)) sum += clShadeIndexAt(p, clEntryLight(q.z));
-    if (n > 3 && clEntryHolds(q.w, z)) sum += clShadeIndexAt(p, clEntryLight(q.w));
+  t = t.wxyz;
+  for (int k = 0; k < count; k++) {
+    int u = clRecordUint(k);
+    if ((u & 3) == 0) t = texelFetch(clRecords, ivec3(rec, u >> 2), 0); // the next layer
+    uint e = t.x;
+    t = t.yzwx;
+    if (clEntryHolds(e, z)) sum += clShadeIndexAt(p, clEntryLight(e));
   }
   return sum;
 }
