@@ -79,7 +79,9 @@ ClCursor clBegin(vec2 fragCoord, vec3 position) {
   c.words = 0u;
   c.word = 0;
   c.chan = 4;
-  c.bits = h.wxyz; // the record walk takes channel x and rotates (see clShade); entry 0 is the header layer's last channel
+  // The record walk takes channel x and rotates the layer (as clShade does); entry 0 is the
+  // header layer's last channel.
+  c.bits = h.wxyz;
   return c;
 }
 
@@ -131,8 +133,9 @@ bool clNext(inout ClCursor c) {
 
 // Light i at a prepared surface (clPrepare). Fetches the light's first texel and tests the range
 // before the others (the third, the cone, only for a spot): most candidates of a list (and
-// nearly all lights of the brute-force loop) end there. The shading loops below prepare the surface once, not once per light (measured:
-// the forward pass 12-15 % faster in SwiftShader, with pow() gone from the Fresnel term).
+// nearly all lights of the brute-force loop) end there. The shading loops below prepare the
+// surface once, not once per light (measured: the forward pass 12-15 % faster in SwiftShader,
+// with pow() gone from the Fresnel term).
 vec3 clShadeIndexAt(ClShading s, int i) {
   ivec2 p = clLightTexel(i);
   vec4 a = texelFetch(clLights, p, 0);
