@@ -48,8 +48,9 @@ export const GRIDS = {
   t16: { tileSize: 16, prepass: true },
   t24: { tileSize: 24, prepass: true },
   t32: { tileSize: 32, prepass: true },
-  s8: { slices: 8, prepass: true },
+  s16: { slices: 16, prepass: true },
   s32: { slices: 32, prepass: true },
+  s128: { slices: 128, prepass: true },
   old: { tileSize: 12, slices: 48, sliceNear: 'scene', capacity: 126, maskFormat: 'float', prepass: false },
 };
 
@@ -174,7 +175,7 @@ function planFor(mode) {
   groups.push(...skipGroups());
   // The adapter's state hand-back: renderer.resetState() against the exact restore, every frame moving.
   groups.push(group({ scene: 'plaza', lights: 4096, eps: 1 / 16, ...R, tag: 'three-state' }, { engines: [THREE_OURS], threeVariants: ['state restore'] }));
-  groups.push(group({ scene: 'plaza', lights: 4096, eps: 1 / 16, ...R, tag: 'grid' }, { grids: ['head', 't8', 't12', 't16', 't24', 't32', 's8', 's32', 'old'] }));
+  groups.push(group({ scene: 'plaza', lights: 4096, eps: 1 / 16, ...R, tag: 'grid' }, { grids: ['head', 't8', 't12', 't16', 't24', 't32', 's16', 's32', 's128', 'old'] }));
   // The headline light count at the canonical 1280x720 (no brute force: ~3 minutes a frame here).
   const hd = group({ scene: 'plaza', lights: 4096, eps: 1 / 16, width: 1280, height: 720, tag: 'hd' }, { grids: ['head', 'nodepth'], variants: [TUNED], cpu: true, engines: ['babylon', 'playcanvas', PLAYCANVAS_ISQ] });
   hd.noReference = 'no reference image at 1280x720 (the physical reference takes ~8 min there); see the 320x180 rows for errors';

@@ -195,7 +195,9 @@ vec3 clShade(ClSurface s) {
   // channel picked by a variable (t[u & 3]) cost 9-10 ms more of a 100-120 ms forward pass in
   // SwiftShader (4,096 plaza lights, 320x180); four fixed channels a step (unrolled) cost 3-5 ms
   // more at 256 lights (five copies of the shading code). Entry 0 is the header layer's last
-  // channel (the header is CL_RECORD_HEADER_UINTS = 3 uints).
+  // channel (the header is CL_RECORD_HEADER_UINTS = 3 uints). SwiftShader runs the shading code
+  // under a lane mask even where no lane takes the branch: the loop costs per entry walked,
+  // nearly as much for a skipped light as for a shaded one (docs/benchmark.md).
 #if CL_RECORD_HEADER_UINTS != 3
 #error clShade takes entry 0 from the header layer's last channel (passes/layout.js RECORD_HEADER_UINTS)
 #endif

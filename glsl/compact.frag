@@ -34,8 +34,15 @@ bool clCandidate(int i, vec4 slopes, vec2 depths, out uvec2 steps) {
   vec3 lo, hi;
   steps = uvec2(0u);
   if (!clSphereMeetsCluster(slopes, depths, sph, lo, hi)) return false;
-  float dc = -sph.z;
-  steps = clDepthSteps(dc - sph.w, dc + sph.w, depths.x, depths.y);
+  // The entry's depths: the sphere's depths inside the tile's pyramid, dc +- h, narrowed by the
+  // pyramid's least distance from the centre (src/reference/bounds.js sphereDepthsInTile, line by
+  // line; plaza FP ratio 1.99 -> 1.92).
+  float dc = -sph.z, a = dc - sph.w, b = dc + sph.w;
+  float gx = max(0.0, max(min(slopes.x * a, slopes.x * b) - sph.x, sph.x - max(slopes.y * a, slopes.y * b)));
+  float gy = max(0.0, max(min(slopes.z * a, slopes.z * b) - sph.y, sph.y - max(slopes.w * a, slopes.w * b)));
+  float g = max(0.0, sqrt(gx * gx + gy * gy) - (sph.w + length(sph.xyz)) * (1.0 / 16384.0));
+  float h = sqrt(max(0.0, sph.w * sph.w - g * g));
+  steps = clDepthSteps(dc - h, dc + h, depths.x, depths.y);
   vec4 sl = clBoundsTexel(i, CL_BOUNDS_SLICES);
   if (!clIsSpot(sl.z)) return true;
   return clConeMeetsBox(lo, hi, sl.zw, clBoundsTexel(i, CL_BOUNDS_APEX), clBoundsTexel(i, CL_BOUNDS_AXIS).xyz);

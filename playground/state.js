@@ -2,6 +2,7 @@
 // written in the URL. The URL holds every control, so a link reproduces a view exactly; values
 // that are wrong in a URL are replaced by their default and reported in plain words.
 
+import { DEFAULT_OPTIONS } from 'webgl-clustered-lights';
 import { SCENES } from './scenes/index.js';
 
 /**
@@ -33,7 +34,7 @@ export const SCHEMA = {
   // The library's defaults (docs/guide.md, "Choosing options"): 0 is 'auto' for the tile size and
   // the record capacity; 1,021 is the capacity every WebGL2 device allows.
   tile: { type: 'int', min: 0, max: 512, def: 0 },
-  slices: { type: 'int', min: 1, max: 256, def: 16 },
+  slices: { type: 'int', min: 1, max: 256, def: DEFAULT_OPTIONS.slices },
   capacity: { type: 'int', min: 0, max: 1021, def: 0 },
   mask: { type: 'enum', values: ['auto', 'float', 'rgba8'], def: 'auto' },
   view: { type: 'enum', values: ['lit', 'heat', 'slices', 'overflow', 'reach', 'diff'], def: 'lit' },

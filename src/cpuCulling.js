@@ -5,9 +5,9 @@
 // shader's fallback walks, so no light is dropped here either.
 
 import { convertRecords, depthSteps, writeRecordEntry } from '../passes/layout.js';
-import { lightBounds, sphereMeetsCone, tileCone } from './reference/bounds.js';
+import { lightBounds, sphereDepthsInTile, sphereMeetsCone, tileCone } from './reference/bounds.js';
 import { referenceCull } from './reference/culler.js';
-import { clusterSlices, plainTile } from './reference/grid.js';
+import { clusterCoords, clusterSlices, plainTile, tileSlopes } from './reference/grid.js';
 
 /**
  * Records in cluster order (recordLayers * 4 uints each, glsl/records.glsl).
@@ -21,11 +21,12 @@ export function cpuRecords(g, layout, lights, capacity) {
   const tile = plainTile(g), f32 = new Float32Array(records.buffer);
   let overflowed = 0;
   lists.forEach((list, c) => {
-    const o = c * stride, { d0, d1 } = clusterSlices(g, tile, Math.floor(c / (g.tilesX * g.tilesY)));
+    const [tx, ty, j] = clusterCoords(g, c), o = c * stride, { d0, d1 } = clusterSlices(g, tile, j), slopes = tileSlopes(g, tx, ty);
     records[o] = list.length;
     f32[o + 1] = d0; f32[o + 2] = d1 < Infinity ? d1 : -1; // the header: the depths the entries' steps divide
     for (let k = 0; k < Math.min(capacity, list.length); k++) {
-      const l = lights[list[k]], [lo, hi] = depthSteps(-l.cz - l.r * (1 + 2 ** -10), -l.cz + l.r * (1 + 2 ** -10), f32[o + 1], d1);
+      const l = lights[list[k]], [a, b] = sphereDepthsInTile(slopes, l.cx, l.cy, l.cz, l.r * (1 + 2 ** -10));
+      const [lo, hi] = depthSteps(a, b, f32[o + 1], d1);
       writeRecordEntry(records, o, k, list[k], lo, hi);
     }
     if (list.length > capacity) overflowed++;

@@ -11,7 +11,7 @@ import { MAX_LIGHTS, maxCapacity } from '../passes/layout.js';
  * @property {number | 'auto'} [tileSize] tile edge in pixels, 1..4096; 'auto': picked from the viewport and then from how many
  *   lights the clusters hold (src/adaptive.js) (default 'auto')
  * @property {number} [slices] clusters per tile: the depth slices of the plain grid, 1..1024; depth-aware culling refines
- *   each into up to 4 (default 16)
+ *   each into up to 4 (default 64)
  * @property {number | null} [sliceNear] view depth where slice 0 ends; null: far/500 clamped to [near, 1000*near] (default null)
  * @property {number | 'auto'} [maxLightsPerCluster] record capacity, 1..`info.limits.maxLightsPerCluster` (4 ×
  *   MAX_ARRAY_TEXTURE_LAYERS − 3: at least 1,021 on every WebGL2 device); 'auto': 29 (one compaction pass), grown to hold
@@ -45,7 +45,7 @@ import { MAX_LIGHTS, maxCapacity } from '../passes/layout.js';
 
 /** Every option and its default (frozen). @type {Readonly<Required<ClusteredLightingOptions>>} */
 export const DEFAULT_OPTIONS = Object.freeze({
-  maxLights: 1024, tileSize: 'auto', slices: 16, sliceNear: null, maxLightsPerCluster: 'auto', maskFormat: 'auto', occupancy: true, checkErrors: false, gpuTimers: false, depthCulling: 'auto', lodPixels: 0, preserveState: 'bindings', culling: 'gpu',
+  maxLights: 1024, tileSize: 'auto', slices: 64, sliceNear: null, maxLightsPerCluster: 'auto', maskFormat: 'auto', occupancy: true, checkErrors: false, gpuTimers: false, depthCulling: 'auto', lodPixels: 0, preserveState: 'bindings', culling: 'gpu',
   memoryBudgetMB: 256,
 });
 

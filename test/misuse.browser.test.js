@@ -201,7 +201,7 @@ describe('memory budget', () => {
     expect(cl.info.memoryBudgetMB).toBe(256);
     const err = thrown(() => cl.resize(8192, 8192));
     expect(err).toBeInstanceOf(RangeError);
-    expect(err.message).toMatch(/^resize\(8192, 8192\): the GPU structures would take (\d+\.\d) MB \(262144 tiles of 16 px, 16 slices, \d+ lights per cluster; cluster records (\d+\.\d) MB, tile masks (\d+\.\d) MB\), more than memoryBudgetMB=256; use a larger tileSize, fewer slices or a smaller maxLightsPerCluster, or create with a larger memoryBudgetMB \(info.memory lists every structure\)$/);
+    expect(err.message).toMatch(/^resize\(8192, 8192\): the GPU structures would take (\d+\.\d) MB \(262144 tiles of 16 px, 64 slices, \d+ lights per cluster; cluster records (\d+\.\d) MB, tile masks (\d+\.\d) MB\), more than memoryBudgetMB=256; use a larger tileSize, fewer slices or a smaller maxLightsPerCluster, or create with a larger memoryBudgetMB \(info.memory lists every structure\)$/);
     console.log(`tileSize 16 at 8192 x 8192: ${err.message}`);
     expect(cl.info.grid).toEqual(grid);
     expect(cl.info.memory).toEqual(memory);

@@ -74,7 +74,7 @@ describe('playground', () => {
     expect(s.distinct).toBeGreaterThan(300);
     const st = await page.evaluate(() => /** @type {any} */ (window).__playground.state);
     expect([st.scene, st.lights, st.mode, st.view]).toEqual(['plaza', 2048, 'gpu', 'lit']);
-    expect([st.tile, st.slices, st.capacity]).toEqual([0, 16, 0]); // the library's defaults: automatic tile size and capacity
+    expect([st.tile, st.slices, st.capacity]).toEqual([0, 64, 0]); // the library's defaults: automatic tile size and capacity
     // the stats panel fills in from the asynchronous readback
     await page.waitForFunction(() => /lights per cluster: mean [\d.]+/.test(document.getElementById('stats')?.textContent || ''), null, { timeout: 30_000 });
     expect(await page.locator('#stats').textContent()).toMatch(/GPU memory: .* = [\d.]+ MB/);
@@ -172,7 +172,8 @@ describe('playground', () => {
   }, 170_000);
 
   test('every debug view and overlay renders', async () => {
-    const page = await open('?frames=1&res=1&scene=indoor&lights=400&capacity=16');
+    // 16 slices (the default is 64): clusters that hold more lights, so that some overflow capacity 16
+    const page = await open('?frames=1&res=1&scene=indoor&lights=400&slices=16&capacity=16');
     const lit = await capture(page);
     /** @type {Record<string, any>[]} */
     const views = [{ view: 'heat' }, { view: 'slices' }, { view: 'overflow' }, { view: 'reach', reach: 'ratio' }, { view: 'reach', reach: 'evaluated' },

@@ -6,7 +6,8 @@ import { LIGHT_FLOATS } from '../src/index.js';
 import { checkLight, clusterIndex, makeGrid, referenceCull, sliceOfDepth, slopeOfPixelX, spotSphere, tileOfPixel, viewLights } from '../src/reference/index.js';
 import { mulberry32 } from '../scenes/random.js';
 import { packLight } from '../src/lights.js';
-import { slopeOfPixelY } from '../src/reference/grid.js';
+import { slopeOfPixelY, tileSlopes } from '../src/reference/grid.js';
+import { sphereDepthsInTile } from '../src/reference/bounds.js';
 import { randomScene } from './helpers/scenes.js';
 
 /** Does light i (packed, world space) reach world point p with a non-zero contribution? */
@@ -34,11 +35,12 @@ describe('reference culler is conservative (point sampling)', () => {
     const projection = mat4.perspective(mat4.create(), s.fovY, s.width / s.height, s.near, s.far);
     const g = makeGrid({ width: s.width, height: s.height, tileSize: s.tileSize, slices: s.slices, near: s.near, far: s.far, projection });
     const packed = pack(s.lights);
-    const ref = referenceCull(g, viewLights(view, packed, s.lights.length));
+    const vl = viewLights(view, packed, s.lights.length);
+    const ref = referenceCull(g, vl);
     const inv = mat4.invert(mat4.create(), view);
     const r = mulberry32(seed);
     let checked = 0;
-    const misses = [];
+    const misses = [], depthMisses = [];
     for (let k = 0; k < 6000; k++) {
       const px = r() * s.width, py = r() * s.height;
       const d = s.near * Math.pow(s.far * 2 / s.near, r()); // log-uniform depth, also beyond far
@@ -50,10 +52,46 @@ describe('reference culler is conservative (point sampling)', () => {
         if (!reaches(packed, i, w)) continue;
         checked++;
         if (!list.includes(i) && misses.length < 5) misses.push(`light ${i} at pixel (${px}, ${py}) depth ${d}`);
+        // the depths a record entry keeps for the light (sphereDepthsInTile) hold the point's depth
+        const L = vl[i], [a, b] = sphereDepthsInTile(tileSlopes(g, tx, ty), L.cx, L.cy, L.cz, L.r);
+        if (!(d >= a && d <= b) && depthMisses.length < 5) depthMisses.push(`light ${i} at pixel (${px}, ${py}) depth ${d} outside [${a}, ${b}]`);
       }
     }
     expect(misses).toEqual([]);
+    expect(depthMisses).toEqual([]);
     expect(checked).toBeGreaterThan(100);
+  });
+});
+
+describe('sphere depths inside a tile (sphereDepthsInTile, the record entries\' depth steps)', () => {
+  // Spheres beside, across and around random tile pyramids; points drawn in the sphere, those
+  // inside the pyramid must lie within the depths the function gives, and the depths narrow
+  // the sphere's own [dc - r, dc + r] when the sphere stands off the pyramid's axis.
+  test('hold every depth of the sphere inside the pyramid, and narrow off-axis spheres', () => {
+    const r = mulberry32(77);
+    let inside = 0, narrowed = 0;
+    const misses = [];
+    for (let k = 0; k < 400; k++) {
+      const sx0 = -0.8 + 1.4 * r(), sy0 = -0.6 + 1.0 * r();
+      const s = /** @type {[number, number, number, number]} */ ([sx0, sx0 + 0.002 + 0.2 * r(), sy0, sy0 + 0.002 + 0.2 * r()]);
+      const d = 1 + 60 * r(), rad = 0.2 + 6 * r();
+      const cx = (s[0] + (s[1] - s[0]) * (3 * r() - 1)) * d, cy = (s[2] + (s[3] - s[2]) * (3 * r() - 1)) * d, cz = -d;
+      const [a, b] = sphereDepthsInTile(s, cx, cy, cz, rad);
+      expect(a).toBeGreaterThanOrEqual(d - rad);
+      expect(b).toBeLessThanOrEqual(d + rad);
+      if (b - a < 2 * rad * 0.99) narrowed++;
+      for (let n = 0; n < 3000; n++) {
+        const x = cx + rad * (2 * r() - 1), y = cy + rad * (2 * r() - 1), z = cz + rad * (2 * r() - 1);
+        if ((x - cx) ** 2 + (y - cy) ** 2 + (z - cz) ** 2 > rad * rad) continue;
+        const pd = -z;
+        if (!(pd > 0 && x / pd >= s[0] && x / pd <= s[1] && y / pd >= s[2] && y / pd <= s[3])) continue;
+        inside++;
+        if (!(pd >= a && pd <= b) && misses.length < 5) misses.push(`tile ${s}, sphere (${cx}, ${cy}, ${cz}) r ${rad}: depth ${pd} outside [${a}, ${b}]`);
+      }
+    }
+    expect(misses).toEqual([]);
+    expect(inside).toBeGreaterThan(10000);
+    expect(narrowed).toBeGreaterThan(100);
   });
 });
 

@@ -34,6 +34,27 @@ import { REFINE, fineSliceOfDepth, pixelOfSlopeX, pixelOfSlopeY, tileSlopes } fr
  */
 
 /**
+ * The view depths [a, b] of a sphere (centre c, radius r) inside the pyramid of a tile with
+ * slopes [sx0, sx1, sy0, sy1]: the sphere's depth range dc +- h narrowed by how far the pyramid
+ * stays from the centre. Over the sphere's depths the pyramid is at least gx from the centre in
+ * x and gy in y (each gap is the largest of 0 and two terms linear in the depth, so its smallest
+ * value there is bounded below by the linear terms' ends), so a point of both satisfies
+ * (d - dc)^2 <= r^2 - gx^2 - gy^2. The gap is shrunk by (r + |c|) 2^-14 first: a fragment whose
+ * float32 projection puts it in the tile may lie a rounding error outside the exact pyramid.
+ * Record entries carry the depth steps of this range (glsl/compact.frag follows it line by line).
+ * @param {[number, number, number, number]} s @param {number} cx @param {number} cy @param {number} cz @param {number} r
+ * @returns {[number, number]}
+ */
+export function sphereDepthsInTile(s, cx, cy, cz, r) {
+  const dc = -cz, a = dc - r, b = dc + r;
+  const gx = Math.max(0, Math.min(s[0] * a, s[0] * b) - cx, cx - Math.max(s[1] * a, s[1] * b));
+  const gy = Math.max(0, Math.min(s[2] * a, s[2] * b) - cy, cy - Math.max(s[3] * a, s[3] * b));
+  const g = Math.max(0, Math.hypot(gx, gy) - (r + Math.hypot(cx, cy, cz)) * 2 ** -14);
+  const h = Math.sqrt(Math.max(0, r * r - g * g));
+  return [dc - h, dc + h];
+}
+
+/**
  * Bounding sphere of a spot light's volume (sphere of `range` cut by a cone of half-angle
  * `outer` <= 90 deg). For outer <= 45 deg the sphere through apex and rim; otherwise the sphere
  * around the rim circle. Returns [offset along axis, radius].
