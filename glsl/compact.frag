@@ -27,25 +27,20 @@ flat in int vTileIndex;
 
 CL_RECORD_OUTPUTS
 
-// Does light i meet the cluster? Its entry's depth steps go to `steps`. The sphere first: most
-// candidates end there, before the light's other texels are fetched.
+// Does light i meet the cluster? Its entry's depth steps go to `steps` (those of its sphere's
+// depths inside the tile's pyramid, tests.glsl clSphereDepthsInTile), computed only for a light
+// the cluster keeps. The sphere first: most candidates end there, before the light's other
+// texels are fetched.
 bool clCandidate(int i, vec4 slopes, vec2 depths, out uvec2 steps) {
   vec4 sph = clBoundsTexel(i, CL_BOUNDS_SPHERE);
   vec3 lo, hi;
   steps = uvec2(0u);
   if (!clSphereMeetsCluster(slopes, depths, sph, lo, hi)) return false;
-  // The entry's depths: the sphere's depths inside the tile's pyramid, dc +- h, narrowed by the
-  // pyramid's least distance from the centre (src/reference/bounds.js sphereDepthsInTile, line by
-  // line; plaza FP ratio 1.99 -> 1.92).
-  float dc = -sph.z, a = dc - sph.w, b = dc + sph.w;
-  float gx = max(0.0, max(min(slopes.x * a, slopes.x * b) - sph.x, sph.x - max(slopes.y * a, slopes.y * b)));
-  float gy = max(0.0, max(min(slopes.z * a, slopes.z * b) - sph.y, sph.y - max(slopes.w * a, slopes.w * b)));
-  float g = max(0.0, sqrt(gx * gx + gy * gy) - (sph.w + length(sph.xyz)) * (1.0 / 16384.0));
-  float h = sqrt(max(0.0, sph.w * sph.w - g * g));
-  steps = clDepthSteps(dc - h, dc + h, depths.x, depths.y);
   vec4 sl = clBoundsTexel(i, CL_BOUNDS_SLICES);
-  if (!clIsSpot(sl.z)) return true;
-  return clConeMeetsBox(lo, hi, sl.zw, clBoundsTexel(i, CL_BOUNDS_APEX), clBoundsTexel(i, CL_BOUNDS_AXIS).xyz);
+  if (clIsSpot(sl.z) && !clConeMeetsBox(lo, hi, sl.zw, clBoundsTexel(i, CL_BOUNDS_APEX), clBoundsTexel(i, CL_BOUNDS_AXIS).xyz)) return false;
+  vec2 d = clSphereDepthsInTile(slopes, sph);
+  steps = clDepthSteps(d.x, d.y, depths.x, depths.y);
+  return true;
 }
 
 void main() {

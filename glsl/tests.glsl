@@ -40,6 +40,19 @@ bool clSphereMeetsCluster(vec4 slopes, vec2 depths, vec4 sph, out vec3 lo, out v
   return dot(e, e) <= sph.w * sph.w;
 }
 
+// The view depths of sphere sph inside the pyramid of a tile with slopes `slopes`: its depths
+// dc +- h, narrowed by the pyramid's least distance from the centre (src/reference/bounds.js
+// sphereDepthsInTile, line by line, says why it is conservative; plaza lights evaluated per
+// reaching light 1.99 -> 1.92 at 16 slices).
+vec2 clSphereDepthsInTile(vec4 slopes, vec4 sph) {
+  float dc = -sph.z, a = dc - sph.w, b = dc + sph.w;
+  float gx = max(0.0, max(min(slopes.x * a, slopes.x * b) - sph.x, sph.x - max(slopes.y * a, slopes.y * b)));
+  float gy = max(0.0, max(min(slopes.z * a, slopes.z * b) - sph.y, sph.y - max(slopes.w * a, slopes.w * b)));
+  float g = max(0.0, sqrt(gx * gx + gy * gy) - (sph.w + length(sph.xyz)) * (1.0 / 16384.0));
+  float h = sqrt(max(0.0, sph.w * sph.w - g * g));
+  return vec2(dc - h, dc + h);
+}
+
 // The spot part of test 4: the cone against the sphere around the clipped box [lo, hi].
 bool clConeMeetsBox(vec3 lo, vec3 hi, vec2 cone, vec4 apex, vec3 axis) {
   vec3 m = 0.5 * (lo + hi) - apex.xyz;

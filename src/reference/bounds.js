@@ -41,7 +41,7 @@ import { REFINE, fineSliceOfDepth, pixelOfSlopeX, pixelOfSlopeY, tileSlopes } fr
  * value there is bounded below by the linear terms' ends), so a point of both satisfies
  * (d - dc)^2 <= r^2 - gx^2 - gy^2. The gap is shrunk by (r + |c|) 2^-14 first: a fragment whose
  * float32 projection puts it in the tile may lie a rounding error outside the exact pyramid.
- * Record entries carry the depth steps of this range (glsl/compact.frag follows it line by line).
+ * Record entries carry the depth steps of this range (glsl/tests.glsl clSphereDepthsInTile follows it line by line).
  * @param {[number, number, number, number]} s @param {number} cx @param {number} cy @param {number} cz @param {number} r
  * @returns {[number, number]}
  */
