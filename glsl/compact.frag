@@ -2,13 +2,17 @@
 // Pass compact: one fragment per cluster (compact.vert). AND the tile's mask with the slice
 // mask of the cluster's run of fine slices, walk the set bits in ascending order, keep the
 // lights whose sphere (and cone) meet the cluster's box, and write the record (records.glsl),
-// each light with the depth steps of the cluster its sphere touches: this pass's
-// CL_PASS_LAYERS layers of it, uints [4 CL_PASS_LAYERS clPass, ...). Pass 0 writes the header
-// too; a later pass starts only for clusters whose count (clCounts0, the count layer
-// copied after pass 0) reaches its part, resumes the walk after the last light the pass before
-// wrote (clResume, that pass's last layer, copied), and stops when its part is full: every
-// candidate is tested once however many passes the record takes. Ascending order is what
-// makes the clustered image equal the brute-force loop (same additions in the same order).
+// each light with the depth steps of the cluster its sphere touches: this pass's clPassLayers
+// layers of it, uints [4 clPassLayers clPass, ...). Pass 0 writes the header too.
+// A record of more layers than one pass writes is made by a chain of passes: each pass then
+// writes one layer fewer and its last render target carries the walk's state (entries found,
+// the last light written) to the next, which resumes the walk after that light. A pass stops
+// when its part is full, so every candidate is tested once however many passes the record
+// takes; only the part that ends at the capacity walks on to the end, to count every light (the
+// overflow test and the statistics want the true count). The count in the header is then pass
+// 0's; compactCount.frag writes the chain's final one over it.
+// Ascending order is what makes the clustered image equal the brute-force loop (same additions
+// in the same order).
 #include "common"
 #include "grid"
 #include "masks"
@@ -18,9 +22,9 @@
 #include "tiles"
 #include "records"
 
-uniform int clPass;
-uniform highp usampler2D clCounts0;
-uniform highp usampler2D clResume;
+uniform int clPass;       // the pass of a chain (compact.vert reads these three too)
+uniform int clPassLayers; // record layers a pass writes: CL_PASS_LAYERS, or one fewer in a chain
+uniform highp usampler2D clState; // a chain's state after the pass before: (entries found, last light written)
 
 flat in ivec2 vTile;
 flat in int vTileIndex;
@@ -36,8 +40,12 @@ bool clCandidate(int i, vec4 slopes, vec2 depths, out uvec2 steps) {
   vec3 lo, hi;
   steps = uvec2(0u);
   if (!clSphereMeetsCluster(slopes, depths, sph, lo, hi)) return false;
+#if CL_SPOTS
+  // (The variant without spots, for a store that holds none: SwiftShader runs the cone test under
+  // a lane mask for point lights too, 12 % of compaction at 16,384 plaza lights.)
   vec4 sl = clBoundsTexel(i, CL_BOUNDS_SLICES);
   if (clIsSpot(sl.z) && !clConeMeetsBox(lo, hi, sl.zw, clBoundsTexel(i, CL_BOUNDS_APEX), clBoundsTexel(i, CL_BOUNDS_AXIS).xyz)) return false;
+#endif
   vec2 d = clSphereDepthsInTile(slopes, sph);
   steps = clDepthSteps(d.x, d.y, depths.x, depths.y);
   return true;
@@ -47,13 +55,17 @@ void main() {
   ivec2 at = ivec2(gl_FragCoord.xy) - clRecordTexel(vTileIndex, 0);
   int j = 2 * at.x + at.y;
   // This pass holds entries [kLo, kHi) (uint u = CL_RECORD_HEADER_UINTS + k, 4 uints a layer).
-  int uLo = 4 * CL_PASS_LAYERS * clPass;
-  int kLo = max(0, uLo - CL_RECORD_HEADER_UINTS), kHi = min(clCapacity(), uLo + 4 * CL_PASS_LAYERS - CL_RECORD_HEADER_UINTS);
-  // A later pass has nothing to do where the count does not reach its part. (Not a discard: a
-  // discarded lane still runs the loops below in SwiftShader; a loop bound of 0 does not.)
-  bool todo = clPass == 0 || int(texelFetch(clCounts0, ivec2(gl_FragCoord.xy), 0).x) > kLo;
-  // the last light the pass before wrote (the last entry of its last layer); -1 in pass 0
-  int last = clPass == 0 || !todo ? -1 : clEntryLight(texelFetch(clResume, ivec2(gl_FragCoord.xy), 0).w);
+  int uLo = 4 * clPassLayers * clPass;
+  int kLo = clPartStart(clPass, clPassLayers), kHi = min(clCapacity(), clPartStart(clPass + 1, clPassLayers));
+  bool chain = clPassLayers < CL_PASS_LAYERS;
+  // The part that ends at the capacity counts on to the end; the others stop when full.
+  int stop = kHi >= clCapacity() ? 0x7FFFFFFF : kHi;
+  uvec2 state = clPass == 0 ? uvec2(0u) : texelFetch(clState, ivec2(gl_FragCoord.xy), 0).xy;
+  // A later pass has work only where the pass before filled its part (compact.vert draws only the
+  // tiles where one did). (Not a discard: a discarded lane still runs the loops below in
+  // SwiftShader; a loop bound of 0 does not.)
+  bool todo = clPass == 0 || int(state.x) >= kLo;
+  int last = clPass == 0 || !todo ? -1 : int(state.y); // the last light the pass before wrote
   ClTile ti = clTileOf(vTile);
   if (j >= ti.n) { CL_RECORD_ZERO return; } // the second row of an odd last column: no cluster
   vec4 cs = clClusterSlices(ti, j);
@@ -61,31 +73,36 @@ void main() {
   vec4 slopes = clTileSlopes(vTile);
   uvec4 rec[CL_PASS_LAYERS];
   for (int k = 0; k < CL_PASS_LAYERS; k++) rec[k] = uvec4(0u);
-  int count = clPass == 0 ? 0 : kLo;
+  int count = clPass == 0 ? 0 : todo ? kLo : int(state.x);
+  int wrote = last;
   // The mask walk (occupied words, tile AND slice bits, ascending). Written out three times on
   // purpose, here and twice in clustered.glsl (clNext, clShade): GLSL has no callbacks, and a
   // cursor passed inout costs more than the work in SwiftShader. A change to one is a change to all.
   int groups = todo ? clCounts.z : 0;
-  for (int g = (last + 1) / (32 * CL_BITS_PER_TEXEL); g < groups && (clPass == 0 || count < kHi); g++) {
+  for (int g = (last + 1) / (32 * CL_BITS_PER_TEXEL); g < groups && count < stop; g++) {
     uint words = clGroupWords(vTile, m, run, g);
-    while (words != 0u) {
+    int wl = (last + 1) / CL_BITS_PER_TEXEL - 32 * g; // words below wl were walked by the passes before
+    if (wl > 0) words &= wl >= 32 ? 0u : ~((1u << uint(wl)) - 1u);
+    while (words != 0u && count < stop) {
       uint wb = clLowestBit(words);
       words ^= wb;
       int w = 32 * g + clBitIndex(wb);
-      if ((w + 1) * CL_BITS_PER_TEXEL <= last + 1) continue; // walked by the passes before
       uvec4 bits = clTileWord(vTile, w) & clSliceWord(m, run, w);
       for (int ch = 0; ch < 4; ch++) {
-        uint b = bits[ch];
-        while (b != 0u) {
+        // lights up to `last` were walked by the passes before: cleared, not stepped over (in
+        // SwiftShader a skipped step costs what a tested one does)
+        int r = last - w * CL_BITS_PER_TEXEL - ch * CL_BITS;
+        uint b = bits[ch] & (r < 0 ? 0xFFFFFFFFu : r >= CL_BITS - 1 ? 0u : ~((2u << uint(r)) - 1u));
+        while (b != 0u && count < stop) {
           uint lb = clLowestBit(b);
           b ^= lb;
           int i = w * CL_BITS_PER_TEXEL + ch * CL_BITS + clBitIndex(lb);
-          if (i <= last) continue;
           uvec2 steps;
           if (clCandidate(i, slopes, cs.zw, steps)) {
-            if (count >= kLo && count < kHi) {
+            if (count < kHi) {
               int u = clRecordUint(count) - uLo;
               rec[u >> 2][u & 3] = clEntry(i, steps);
+              wrote = i;
             }
             count++;
           }
@@ -94,5 +111,6 @@ void main() {
     }
   }
   if (clPass == 0) rec[0].xyz = uvec3(uint(count), floatBitsToUint(cs.z), floatBitsToUint(cs.w));
+  if (chain) rec[CL_PASS_LAYERS - 1] = uvec4(uint(count), uint(max(wrote, 0)), 0u, 0u);
   CL_RECORD_WRITE
 }

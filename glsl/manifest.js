@@ -6,6 +6,7 @@ import brdf from './brdf.glsl?raw';
 import clustered from './clustered.glsl?raw';
 import common from './common.glsl?raw';
 import compactFrag from './compact.frag?raw';
+import compactCountFrag from './compactCount.frag?raw';
 import compactVert from './compact.vert?raw';
 import depthTilesFrag from './depthTiles.frag?raw';
 import discardFrag from './discard.frag?raw';
@@ -31,7 +32,7 @@ import tileMaskFrag from './tileMask.frag?raw';
 export const sources = Object.freeze({
   bounds, boundsRecord, brdf, clustered, common, grid, levels, lights, maskQuad, masks, records, tests, tiles,
   'depthTiles.frag': depthTilesFrag,
-  'compact.vert': compactVert, 'compact.frag': compactFrag, 'discard.frag': discardFrag, 'fullscreen.vert': fullscreenVert,
+  'compact.vert': compactVert, 'compact.frag': compactFrag, 'compactCount.frag': compactCountFrag, 'discard.frag': discardFrag, 'fullscreen.vert': fullscreenVert,
   'lightBounds.vert': lightBoundsVert, 'lightRaster.vert': lightRasterVert, 'occupancy.frag': occupancyFrag,
   'selfTest.vert': selfTestVert, 'sliceLevels.frag': sliceLevelsFrag, 'stats.frag': statsFrag, 'sliceMask.frag': sliceMaskFrag,
   'tileMask.frag': tileMaskFrag,

@@ -22,6 +22,9 @@ ivec2 clRecordTexel(int tile, int slot) {
 // Which uint of the record holds entry k.
 int clRecordUint(int k) { return CL_RECORD_HEADER_UINTS + k; }
 
+// The first entry compaction pass `pass` writes, each pass writing `layers` layers (compact.frag).
+int clPartStart(int pass, int layers) { return max(0, 4 * layers * pass - CL_RECORD_HEADER_UINTS); }
+
 // The light of an entry.
 int clEntryLight(uint e) { return int(e & 0xFFFFu); }
 

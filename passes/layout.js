@@ -39,7 +39,8 @@ export const BOUNDS_PER_ROW = 256;
  * its index (16 bits), and the first and last of DEPTH_STEPS steps of [d0, d1] its sphere's
  * depths touch (8 bits each), so that a fragment skips a light that cannot reach its depth
  * without fetching it. The compact pass writes up to 8 layers at a time (one render target
- * each), so a record of more layers takes more passes.
+ * each), so a record of more layers takes a chain of passes of 7 layers each (the eighth target
+ * carries the walk from pass to pass: passes/compact.js).
  */
 export const RECORD_HEADER_UINTS = 3;
 /** Entries per record layer (4 uints). */
@@ -48,6 +49,15 @@ export const ENTRIES_PER_TEXEL = 4;
 export const DEPTH_STEPS = 256;
 /** Render targets one compaction pass writes at most (MAX_DRAW_BUFFERS is 8 on the engines here, at least 4 anywhere). */
 export const MAX_PASS_LAYERS = 8;
+
+/**
+ * Render targets of a compaction pass on a device: the device's, so that one program serves
+ * every capacity (src/adaptive.js changes it).
+ * @param {number} maxDrawBuffers min(MAX_DRAW_BUFFERS, MAX_COLOR_ATTACHMENTS), at least 4 in WebGL2
+ */
+export function passTargets(maxDrawBuffers) {
+  return Math.max(2, Math.min(MAX_PASS_LAYERS, maxDrawBuffers));
+}
 
 /** Record layers a cluster of `capacity` entries needs. @param {number} capacity */
 export function recordTexels(capacity) {
@@ -214,7 +224,9 @@ export function atlas(what, blockW, blockH, blocks, maxSize, advice) {
  * @property {{perRow: number, width: number, height: number}} sliceOcc
  * @property {number} capacity light indices a record holds
  * @property {number} recordLayers layers of a record
- * @property {number} passLayers layers one compaction pass writes
+ * @property {number} passLayers render targets of a compaction pass
+ * @property {number} passRecordLayers record layers one compaction pass writes: passLayers, or one
+ *   fewer in a chain of passes (the last render target then carries the walk to the next pass)
  * @property {number} passes compaction passes (the last may write fewer layers)
  * @property {number} tilesPerRow tiles per row of the records texture
  * @property {number} tileColumns texel columns of a tile's records (two rows: glsl/records.glsl)
@@ -241,8 +253,8 @@ export function computeLayout(p) {
     throw new RangeError(`maxLightsPerCluster=${p.capacity} needs ${layers} record layers, this device allows ` +
       `MAX_ARRAY_TEXTURE_LAYERS=${p.maxLayers}: maxLightsPerCluster must be at most ${maxCapacity(p.maxLayers)}`);
   }
-  // Not fewer for a small record: one program then serves every capacity (src/adaptive.js changes it).
-  const passLayers = Math.max(1, Math.min(MAX_PASS_LAYERS, p.maxDrawBuffers));
+  const passLayers = passTargets(p.maxDrawBuffers);
+  const passRecordLayers = layers <= passLayers ? passLayers : passLayers - 1;
   const tileColumns = Math.ceil(p.slices / 2);
   const rowTiles = Math.floor(Math.min(M, 4096) / tileColumns);
   if (rowTiles < 1) throw new RangeError(`slices=${p.slices}: a tile's records need ${tileColumns} texels in a row, more than MAX_TEXTURE_SIZE=${M}`);
@@ -259,7 +271,7 @@ export function computeLayout(p) {
     sliceMask: atlas('slice mask', sliceBlock, 1, words, M, advice),
     tileOcc: atlas('tile occupancy', tilesX, tilesY, groups, M, advice),
     sliceOcc: atlas('slice occupancy', sliceBlock, 1, groups, M, advice),
-    capacity: p.capacity, recordLayers: layers, passLayers, passes: Math.ceil(layers / passLayers),
+    capacity: p.capacity, recordLayers: layers, passLayers, passRecordLayers, passes: Math.ceil(layers / passRecordLayers),
     tilesPerRow, tileColumns, recordWidth: tilesPerRow * tileColumns, recordHeight,
     storeHeight: Math.ceil(p.maxLights / LIGHTS_PER_ROW), boundsHeight: Math.ceil(p.maxLights / BOUNDS_PER_ROW),
   };
@@ -282,8 +294,8 @@ export function memoryOf(layout, mask, occupancy, depthCulling) {
     sliceMask: 2 * tex(layout.sliceMask, mask.bytesPerTexel), // level 0 and the coarser levels (passes/sliceLevels.js)
     occupancy: occupancy ? tex(layout.tileOcc, 4) + tex(layout.sliceOcc, 4) : 0,
     tiles: depthCulling ? layout.tiles * 16 : 0,
-    // every layer, and the count layer's copy that later passes read
-    records: recordTexels * 16 * (layout.recordLayers + (layout.passes > 1 ? 1 : 0)),
+    // every layer, and a chain's two RG32UI state textures (passes/compact.js)
+    records: recordTexels * (16 * layout.recordLayers + (layout.passes > 1 ? 2 * 8 : 0)),
   };
   return { ...m, total: Object.values(m).reduce((a, b) => a + b, 0) };
 }

@@ -31,6 +31,7 @@ import { createPassTimers } from './timers.js';
  * @typedef {object} LightSource
  * @property {() => void} upload bring the store up to date (uploads what changed, or copies the GPU buffer)
  * @property {() => WebGLTexture} texture the light store texture of this frame
+ * @property {boolean} spots might a light be a spot (compaction drops the cone test where none is)
  */
 
 /**
@@ -144,7 +145,7 @@ export function createPipeline(gl, tracker, o) {
         step('compact', () => compact.run(u, {
           tileMask: raster.tileMask, sliceMask: raster.sliceMask, sliceLevels: levels.texture, tileOcc: occupancy.tileOcc, sliceOcc: occupancy.sliceOcc,
           bounds: bounds.texture, tiles: depthPass.tiles,
-        }));
+        }, lights.spots));
         recordStats(u);
       }
       frames++;

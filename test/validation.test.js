@@ -58,9 +58,9 @@ describe('options and grid', () => {
     expect(() => computeLayout(p)).toThrow(/tile mask: 2048 blocks of 480x270 texels need .* more than MAX_TEXTURE_SIZE=8192; use a larger tileSize/);
     expect(() => computeLayout({ ...p, tileSize: 64, capacity: 1022 })).toThrow('maxLightsPerCluster=1022 needs 257 record layers, this device allows MAX_ARRAY_TEXTURE_LAYERS=256: maxLightsPerCluster must be at most 1021');
     expect(() => computeLayout({ ...p, tileSize: 1, maxLights: 64 })).toThrow('cluster records: 8294400 tiles need 64800 rows, more than MAX_TEXTURE_SIZE=8192; use a larger tileSize or fewer slices');
-    // 3 header uints and 61 entries: 16 layers, written 8 at a time
+    // 3 header uints and 61 entries: 16 layers, a chain of passes writing 7 at a time (the eighth target carries the walk)
     const l = computeLayout({ ...p, tileSize: 64 });
-    expect([l.recordLayers, l.passLayers, l.passes]).toEqual([16, 8, 2]);
+    expect([l.recordLayers, l.passLayers, l.passRecordLayers, l.passes]).toEqual([16, 8, 7, 3]);
     expect(computeLayout({ ...p, tileSize: 64, capacity: 1021 }).recordLayers).toBe(256);
     // a small grid takes a narrow record texture: 60 x 34 tiles of 16 columns (32 slices / 2)
     expect([l.tilesPerRow, l.recordWidth, l.recordHeight]).toEqual([256, 4096, 16]);
