@@ -13,7 +13,9 @@
 //                                also "lean": true (the leanest forward variant), "prepass": true/false (the depth pre-pass)
 //   --frames N                   timed frames per configuration (default 12)
 //   --counts                     also count lights evaluated / reaching per fragment (slow at high counts)
-//   --min                        each pass's fastest frame instead of the median (a shared, loaded machine)
+//   --min                        each pass's fastest frame instead of the median (a shared, loaded machine;
+//                                not at high light counts: the first timed frame can run before the
+//                                automatic capacity has grown, with shorter records and a cheaper compaction)
 import { launch } from './browser.mjs';
 import { buildPages, serve } from './serve.mjs';
 

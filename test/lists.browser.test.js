@@ -4,6 +4,7 @@ import { createClusteredLighting } from '../src/index.js';
 import { compareLists, makeGrid, referenceCull, viewLights } from '../src/reference/index.js';
 import { camera, makeContext } from './helpers/gpu.js';
 import { randomScene } from './helpers/scenes.js';
+import { mulberry32 } from '../scenes/random.js';
 
 const SEEDS = Array.from({ length: 24 }, (_, i) => i + 1);
 const summary = [];
@@ -35,6 +36,61 @@ describe.each([
     // The GPU's float32 margins may add a light at a boundary, never many.
     expect(cmp.falsePositiveRatio).toBeLessThan(1.02);
     expect(got.stats.overflowed).toBe(0);
+    cl.dispose();
+    expect(gl.getError()).toBe(gl.NO_ERROR);
+  });
+});
+
+// Records longer than one compaction pass are made by a chain of passes (passes/compact.js), and
+// a store without spots takes the compaction variant without the cone test: a dense scene whose
+// clusters hold up to ~300 lights, in one instance, first point lights only, then with spots.
+describe('a chain of compaction passes, with and without spots, equals the reference', () => {
+  const W = 64, H = 48, TILE = 16, SLICES = 4;
+  /** @param {number} seed @param {boolean} spots */
+  function denseLights(seed, spots) {
+    const r = mulberry32(seed);
+    return Array.from({ length: 400 }, (_, i) => {
+      const position = [12 * r() - 6, 6 * r() - 3, -4 - 20 * r()];
+      const base = { position, color: [r(), r(), r()], intensity: 1 + r(), range: 3 + 9 * r() };
+      if (!spots || i % 3) return base;
+      const outer = (10 + 70 * r()) * Math.PI / 180;
+      return { ...base, type: 'spot', direction: [r() - 0.5, r() - 0.5, r() - 0.5], outerConeAngle: outer, innerConeAngle: outer * 0.5 };
+    });
+  }
+  test.each([
+    { capacity: 300, note: 'no overflow: a chain of 11 passes' },
+    { capacity: 57, note: 'overflow: the part that ends at the capacity counts on' },
+  ])('capacity $capacity ($note)', async ({ capacity }) => {
+    const { gl } = makeContext(W, H);
+    const cl = createClusteredLighting(gl, { maxLights: 512, tileSize: TILE, slices: SLICES, maxLightsPerCluster: capacity, checkErrors: true });
+    cl.resize(W, H);
+    const cam = camera({ eye: [0, 0, 0], target: [0, 0, -1], fovY: 1.2, near: 0.1, far: 60, aspect: W / H });
+    const maxSeen = [];
+    // dense, dense with spots, sparse (no tile needs a second pass: the counts of the frame
+    // before must not survive in the chain's state), dense again
+    for (const [spots, n] of [[false, 400], [true, 400], [false, 12], [false, 400]]) {
+      const lights = denseLights(7, spots).slice(0, n);
+      cl.setLights(lights);
+      cl.update({ view: cam.view, projection: cam.projection });
+      expect(gl.getError()).toBe(gl.NO_ERROR);
+      const got = await cl.readClusters();
+      const g = makeGrid({ width: W, height: H, tileSize: TILE, slices: SLICES, near: got.grid.near, far: got.grid.far, projection: cam.projection });
+      const ref = referenceCull(g, viewLights(cam.view, cl.packedLights, lights.length));
+      const cmp = compareLists(ref, { ...got, capacity: cl.capacity });
+      expect(cmp.examples).toEqual([]);
+      expect(cmp.falseNegatives).toBe(0);
+      expect(cmp.unordered).toBe(0);
+      expect(cmp.falsePositiveRatio).toBeLessThan(1.02); // with spots, the cone test ran
+      // the counts are the true ones, past the capacity too (the statistics grow the capacity from them)
+      const most = Math.max(...ref.counts);
+      expect(got.stats.maxPerCluster).toBeGreaterThanOrEqual(most);
+      expect(got.stats.maxPerCluster).toBeLessThanOrEqual(Math.ceil(most * 1.02));
+      if (capacity < most) expect(got.stats.overflowed).toBeGreaterThan(0);
+      else expect(got.stats.overflowed).toBe(0);
+      if (n === 400) maxSeen.push(most);
+    }
+    // dense enough that records span several passes of 28 entries (pass 0: 29)
+    expect(Math.min(...maxSeen)).toBeGreaterThan(capacity < 100 ? capacity : 4 * 28);
     cl.dispose();
     expect(gl.getError()).toBe(gl.NO_ERROR);
   });
