@@ -1,7 +1,8 @@
 #version 300 es
 // Pass compact, the end of a chain (a record of more layers than one pass writes, compact.frag):
-// the chain's final count, from the state its last pass left, into the header's count (uint 0
-// of layer 0; the pass writes the red channel alone, so the header's depths and entry 0 stay).
+// the chain's final count, from the state textures its passes left, into the header's count
+// (uint 0 of layer 0; the pass writes the red channel alone, so the header's depths and entry 0
+// stay).
 // Drawn with compact.vert's quads: the clusters the chain wrote.
 #include "common"
 

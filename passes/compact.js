@@ -22,45 +22,35 @@ const TEXTURES = ['clTileMask', 'clSliceMask', 'clSliceLevels', 'clTileOcc', 'cl
  */
 export function createCompactPass(gl, ctx) {
   const { tracker } = ctx;
-  /** @type {Map<string, {program: WebGLProgram, locs: Record<string, WebGLUniformLocation | null>}>} */ const programs = new Map();
-  /**
-   * The program of a pass writing `n` render targets (the device's, so one n is built), with or
-   * without the spot cone test (without: for a store that holds no spot).
-   * @param {number} n @param {boolean} spots
-   */
-  function programFor(n, spots) {
-    const key = `${n}:${+spots}`;
-    let p = programs.get(key);
-    if (!p) {
-      const names = Array.from({ length: n }, (_, k) => `cr${k}`);
-      const program = buildProgram(gl, tracker, {
-        pass: 'compact', vert: 'compact.vert', frag: 'compact.frag', sources: ctx.sources,
-        defines: {
-          ...ctx.defines, CL_PASS_LAYERS: n, CL_SPOTS: spots,
-          CL_RECORD_OUTPUTS: names.map((v, k) => `layout(location = ${k}) out uvec4 ${v};`).join(' '),
-          CL_RECORD_WRITE: names.map((v, k) => `${v} = rec[${k}];`).join(' '),
-          CL_RECORD_ZERO: names.map((v) => `${v} = uvec4(0u);`).join(' '),
-        },
-      });
-      p = { program, locs: frameLocations(gl, program, [...TEXTURES, 'clTarget', 'clPass', 'clPassLayers']) };
-      programs.set(key, p);
-    }
-    return p;
-  }
+  // Render targets a pass writes: the device's, so that one program serves every capacity.
   const passLayers = passTargets(Math.min(gl.getParameter(gl.MAX_DRAW_BUFFERS), gl.getParameter(gl.MAX_COLOR_ATTACHMENTS)));
+  /** The compaction program with or without the spot cone test (without: for a store that holds no spot). @param {boolean} spots */
+  function buildCompact(spots) {
+    const names = Array.from({ length: passLayers }, (_, k) => `cr${k}`);
+    const program = buildProgram(gl, tracker, {
+      pass: 'compact', vert: 'compact.vert', frag: 'compact.frag', sources: ctx.sources,
+      defines: {
+        ...ctx.defines, CL_PASS_LAYERS: passLayers, CL_SPOTS: spots,
+        CL_RECORD_OUTPUTS: names.map((v, k) => `layout(location = ${k}) out uvec4 ${v};`).join(' '),
+        CL_RECORD_WRITE: names.map((v, k) => `${v} = rec[${k}];`).join(' '),
+        CL_RECORD_ZERO: names.map((v) => `${v} = uvec4(0u);`).join(' '),
+      },
+    });
+    return { program, locs: frameLocations(gl, program, [...TEXTURES, 'clTarget', 'clPass', 'clPassLayers']) };
+  }
   // both variants now: a store that gains or loses its spots switches without a compile in the frame
-  for (const spots of [true, false]) programFor(passLayers, spots);
+  const programs = { spots: buildCompact(true), points: buildCompact(false) };
   // The end of a chain: the final count into the header (compact.vert's quads, red channel only).
   const countProgram = buildProgram(gl, tracker, { pass: 'compact', vert: 'compact.vert', frag: 'compactCount.frag', sources: ctx.sources, defines: ctx.defines });
   const countLocs = frameLocations(gl, countProgram, [...TEXTURES, 'clState2', 'clTarget', 'clPassLayers']);
   const vao = tracker.vertexArray();
   /** @type {WebGLTexture | null} */ let records = null;
-  /** @type {{fb: WebGLFramebuffer, layers: number}[]} */ let passes = [];
+  /** framebuffers of the passes, in order @type {WebGLFramebuffer[]} */ let passes = [];
   /** A chain's state textures (ping-pong) and the framebuffer of the header layer. @type {{state: WebGLTexture[], header: WebGLFramebuffer} | null} */ let chain = null;
   /** @type {import('./layout.js').Layout | null} */ let layout = null;
 
   function release() {
-    for (const p of passes) tracker.release(p.fb);
+    for (const fb of passes) tracker.release(fb);
     if (chain) for (const o of [...chain.state, chain.header]) tracker.release(o);
     tracker.release(records);
     passes = []; chain = null; records = null;
@@ -100,7 +90,7 @@ export function createCompactPass(gl, ctx) {
       }
       for (let p = 0, first = 0; first < l.recordLayers; p++, first += l.passRecordLayers) {
         const n = Math.min(l.passRecordLayers, l.recordLayers - first);
-        passes.push({ fb: layersTarget(first, n, l.passLayers, chain ? chain.state[p & 1] : null), layers: l.passLayers });
+        passes.push(layersTarget(first, n, l.passLayers, chain ? chain.state[p & 1] : null));
       }
     },
     /**
@@ -121,13 +111,13 @@ export function createCompactPass(gl, ctx) {
         gl.uniform2f(locs.clTarget, l.recordWidth, l.recordHeight);
         gl.uniform1i(locs.clPassLayers, l.passRecordLayers);
       };
-      passes.forEach((pass, p) => {
-        gl.bindFramebuffer(gl.FRAMEBUFFER, pass.fb);
+      const { program, locs } = spots ? programs.spots : programs.points;
+      passes.forEach((fb, p) => {
+        gl.bindFramebuffer(gl.FRAMEBUFFER, fb);
         // Tiles without a light draw no quad: their clusters' counts must read 0.
         if (p === 0) gl.clearBufferuiv(gl.COLOR, 0, [0, 0, 0, 0]);
         // The second state texture: a tile a later pass skips must not keep a count of the frame before.
         if (p === 1) gl.clearBufferuiv(gl.COLOR, l.passLayers - 1, [0, 0, 0, 0]);
-        const { program, locs } = programFor(pass.layers, spots);
         gl.useProgram(program);
         // pass p reads the state pass p - 1 wrote (pass 0 reads none: the other texture, unread)
         bind(locs, chain ? chain.state[(p + 1) & 1] : null);
@@ -147,8 +137,7 @@ export function createCompactPass(gl, ctx) {
     },
     dispose() {
       release();
-      for (const p of programs.values()) tracker.release(p.program);
-      programs.clear();
+      for (const p of Object.values(programs)) tracker.release(p.program);
       tracker.release(countProgram);
       tracker.release(vao);
     },
