@@ -32,7 +32,7 @@ struct ClCursor {
   int count;      // lights in the cluster (may exceed the capacity, clCapacity())
   bool overflow;  // walking the masks instead of the record (overflow, or no list for this depth)
   ivec2 record;   // the record's texel
-  uint step;      // the fragment's depth step in the record's depths
+  uint place;     // the entry bits of the fragment's part of its tile and depth step (records.glsl clPlaceBits)
   int k;          // next record entry
   ivec2 tile;
   int slice;      // the cluster within its tile (the slice, without depth-aware culling); -1: no list
@@ -44,19 +44,23 @@ struct ClCursor {
   uvec4 bits;     // the record's current layer (record walk), the mask word's bits (mask walk)
 };
 
-// The cell of a shaded point: tile, fine slice, the cluster slot in the tile (-1: no list) and
-// its view depth. The tile is that of the point's own projection, not of the pixel: one point
-// then decides tile and slice, even where interpolation drifts from the pixel centre (huge
-// clipped triangles on very large viewports). Normally the two agree to a fraction of a pixel.
-struct ClCell { ivec2 tile; int fine; int slot; float depth; };
+// The cell of a shaded point: tile, fine slice, the cluster slot in the tile (-1: no list), its
+// view depth and its part (column, row) of the tile (grid.glsl clPartOfPixel). The tile is that of
+// the point's own projection, not of the pixel: one point then decides tile and slice, even where
+// interpolation drifts from the pixel centre (huge clipped triangles on very large viewports).
+// Normally the two agree to a fraction of a pixel.
+struct ClCell { ivec2 tile; int fine; int slot; float depth; uvec2 sub; };
 
 ClCell clCellOf(vec2 fragCoord, vec3 position) {
   vec3 v = (clView * vec4(position, 1.0)).xyz;
   float d = -v.z;
   vec2 p = d > 0.0 ? vec2(clPixelX(v.x / d), clPixelY(v.y / d)) : fragCoord;
-  ivec2 t = clTileOfPixel(clamp(p, vec2(0.0), clScreen.xy - 0.5)); // clamp first: int() of a huge float is undefined
+  p = clamp(p, vec2(0.0), clScreen.xy - 0.5); // clamp first: int() of a huge float is undefined
+  ivec2 t = clTileOfPixel(p);
   int f = clFineSliceOfDepth(d);
-  return ClCell(t, f, clClusterSlot(clTileOf(t), d, f), d);
+  // A point at or behind the eye (float rounding at the near plane) lies in no part's box (they
+  // lie in front of it, records.glsl): it walks the masks.
+  return ClCell(t, f, d > 0.0 ? clClusterSlot(clTileOf(t), d, f) : -1, d, clPartOfPixel(t, p));
 }
 
 // The fragment's depth step in a record whose first texel is h.
@@ -70,7 +74,7 @@ ClCursor clBegin(vec2 fragCoord, vec3 position) {
   c.slice = cell.slot;
   c.record = clRecordTexel(c.tile.x + clGrid.x * c.tile.y, max(c.slice, 0));
   uvec4 h = texelFetch(clRecords, ivec3(c.record, 0), 0);
-  c.step = clStepIn(h, cell.depth);
+  c.place = clPlaceBits(cell.sub, clStepIn(h, cell.depth));
   c.count = clCounts.x == 0 || c.slice < 0 ? 0 : int(h.x);
   c.overflow = clCounts.x > 0 && (c.slice < 0 || c.count > clCapacity());
   c.k = 0;
@@ -92,7 +96,7 @@ bool clNext(inout ClCursor c) {
       if ((u & 3) == 0) c.bits = texelFetch(clRecords, ivec3(c.record, u >> 2), 0); // the next layer: one fetch per 4 entries
       uint e = c.bits.x;
       c.bits = c.bits.yzwx;
-      if (clEntryHolds(e, c.step)) { c.light = clEntryLight(e); return true; }
+      if (clEntryHolds(e, c.place)) { c.light = clEntryLight(e); return true; }
     }
     return false;
   }
@@ -162,7 +166,7 @@ vec3 clShade(ClSurface s) {
   ivec2 rec = clRecordTexel(cell.tile.x + clGrid.x * cell.tile.y, max(cell.slot, 0));
   uvec4 t = texelFetch(clRecords, ivec3(rec, 0), 0);
   int count = cell.slot < 0 ? clCapacity() + 1 : int(t.x);
-  uint z = clStepIn(t, cell.depth);
+  uint q = clPlaceBits(cell.sub, clStepIn(t, cell.depth));
   ClShading p = clPrepare(s);
   vec3 sum = vec3(0.0);
   if (count > clCapacity()) {
@@ -207,7 +211,7 @@ vec3 clShade(ClSurface s) {
     if ((u & 3) == 0) t = texelFetch(clRecords, ivec3(rec, u >> 2), 0); // the next layer
     uint e = t.x;
     t = t.yzwx;
-    if (clEntryHolds(e, z)) sum += clShadeIndexAt(p, clEntryLight(e));
+    if (clEntryHolds(e, q)) sum += clShadeIndexAt(p, clEntryLight(e));
   }
   return sum;
 }

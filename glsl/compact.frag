@@ -2,8 +2,9 @@
 // Pass compact: one fragment per cluster (compact.vert). AND the tile's mask with the slice
 // mask of the cluster's run of fine slices, walk the set bits in ascending order, keep the
 // lights whose sphere (and cone) meet the cluster's box, and write the record (records.glsl),
-// each light with the depth steps of the cluster its sphere touches: this pass's clPassLayers
-// layers of it, uints [4 clPassLayers clPass, ...). Pass 0 writes the header too.
+// each light with the parts of the tile its sphere meets inside the cluster and the depth steps
+// it touches: this pass's clPassLayers layers of it, uints [4 clPassLayers clPass, ...). Pass 0
+// writes the header too.
 // A record of more layers than one pass writes is made by a chain of passes: each pass then
 // writes one layer fewer and its last render target carries the walk's state (entries found,
 // the last light written) to the next, which resumes the walk after that light. A pass stops
@@ -31,14 +32,11 @@ flat in int vTileIndex;
 
 CL_RECORD_OUTPUTS
 
-// Does light i meet the cluster? Its entry's depth steps go to `steps` (those of its sphere's
-// depths inside the tile's pyramid, tests.glsl clSphereDepthsInTile), computed only for a light
-// the cluster keeps. The sphere first: most candidates end there, before the light's other
-// texels are fetched.
-bool clCandidate(int i, vec4 slopes, vec2 depths, out uvec2 steps) {
+// Does light i meet the cluster? The sphere first: most candidates end there, before the
+// light's other texels are fetched.
+bool clCandidate(int i, vec4 slopes, vec2 depths) {
   vec4 sph = clBoundsTexel(i, CL_BOUNDS_SPHERE);
   vec3 lo, hi;
-  steps = uvec2(0u);
   if (!clSphereMeetsCluster(slopes, depths, sph, lo, hi)) return false;
 #if CL_SPOTS
   // (The variant without spots, for a store that holds none: SwiftShader runs the cone test under
@@ -46,8 +44,6 @@ bool clCandidate(int i, vec4 slopes, vec2 depths, out uvec2 steps) {
   vec4 sl = clBoundsTexel(i, CL_BOUNDS_SLICES);
   if (clIsSpot(sl.z) && !clConeMeetsBox(lo, hi, sl.zw, clBoundsTexel(i, CL_BOUNDS_APEX), clBoundsTexel(i, CL_BOUNDS_AXIS).xyz)) return false;
 #endif
-  vec2 d = clSphereDepthsInTile(slopes, sph);
-  steps = clDepthSteps(d.x, d.y, depths.x, depths.y);
   return true;
 }
 
@@ -74,7 +70,7 @@ void main() {
   uvec4 rec[CL_PASS_LAYERS];
   for (int k = 0; k < CL_PASS_LAYERS; k++) rec[k] = uvec4(0u);
   int count = clPass == 0 ? 0 : todo ? kLo : int(state.x);
-  int wrote = last;
+  int wrote = last, first = count; // entries [first, min(count, kHi)) are this pass's
   // The mask walk (occupied words, tile AND slice bits, ascending). Written out three times on
   // purpose, here and twice in clustered.glsl (clNext, clShade): GLSL has no callbacks, and a
   // cursor passed inout costs more than the work in SwiftShader. A change to one is a change to all.
@@ -97,11 +93,10 @@ void main() {
           uint lb = clLowestBit(b);
           b ^= lb;
           int i = w * CL_BITS_PER_TEXEL + ch * CL_BITS + clBitIndex(lb);
-          uvec2 steps;
-          if (clCandidate(i, slopes, cs.zw, steps)) {
+          if (clCandidate(i, slopes, cs.zw)) {
             if (count < kHi) {
               int u = clRecordUint(count) - uLo;
-              rec[u >> 2][u & 3] = clEntry(i, steps);
+              rec[u >> 2][u & 3] = uint(i);
               wrote = i;
             }
             count++;
@@ -109,6 +104,17 @@ void main() {
         }
       }
     }
+  }
+  // The masks of each light written (records.glsl), after the walk: inside it SwiftShader ran
+  // this for every candidate (under a lane mask), 10-17 ms more of a 30 ms pass at 4,096 plaza
+  // lights; here it runs for the lights kept.
+  ClParts parts = clTileParts(vTile);
+  for (int k = first; k < min(count, kHi); k++) {
+    int u = clRecordUint(k) - uLo;
+    int i = int(rec[u >> 2][u & 3]);
+    vec4 sph = clBoundsTexel(i, CL_BOUNDS_SPHERE);
+    vec2 d = clSphereDepthsInTile(slopes, sph);
+    rec[u >> 2][u & 3] = clEntry(i, clSpherePartMask(parts, sph, clSphereDepthsInCluster(cs.zw, sph)), clDepthSteps(d.x, d.y, cs.z, cs.w));
   }
   if (clPass == 0) rec[0].xyz = uvec3(uint(count), floatBitsToUint(cs.z), floatBitsToUint(cs.w));
   if (chain) rec[CL_PASS_LAYERS - 1] = uvec4(uint(count), uint(max(wrote, 0)), 0u, 0u);

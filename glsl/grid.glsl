@@ -31,12 +31,25 @@ float clSlopeY(float py) { return (2.0 * py / clScreen.y - 1.0 + clProj.w) / clP
 float clPixelX(float s) { return (clProj.x * s - clProj.z + 1.0) * 0.5 * clScreen.x; }
 float clPixelY(float s) { return (clProj.y * s - clProj.w + 1.0) * 0.5 * clScreen.y; }
 
-// Slopes (x0, x1, y0, y1) bounding tile t; the last column/row ends at the viewport edge.
-vec4 clTileSlopes(ivec2 t) {
+// Pixels (x0, y0, x1, y1) bounding tile t; the last column/row ends at the viewport edge.
+vec4 clTilePixels(ivec2 t) {
   float T = float(clGrid.w);
-  vec2 lo = vec2(t) * T;
-  vec2 hi = min(vec2(t + 1) * T, clScreen.xy);
-  return vec4(clSlopeX(lo.x), clSlopeX(hi.x), clSlopeY(lo.y), clSlopeY(hi.y));
+  return vec4(vec2(t) * T, min(vec2(t + 1) * T, clScreen.xy));
+}
+
+// Slopes (x0, x1, y0, y1) bounding tile t.
+vec4 clTileSlopes(ivec2 t) {
+  vec4 p = clTilePixels(t);
+  return vec4(clSlopeX(p.x), clSlopeX(p.z), clSlopeY(p.y), clSlopeY(p.w));
+}
+
+// The column and row of tile t's CL_TILE_PARTS x CL_TILE_PARTS parts that pixel p lies in, p
+// clamped into the viewport first (as a fragment's is, clustered.glsl clCellOf): monotonic in p,
+// so that the parts of a light's pixel rectangle hold those of every pixel inside it.
+uvec2 clPartOfPixel(ivec2 t, vec2 p) {
+  vec4 b = clTilePixels(t);
+  vec2 q = clamp(p, vec2(0.0), clScreen.xy - 0.5);
+  return uvec2(clamp(floor((q - b.xy) * (float(CL_TILE_PARTS) / (b.zw - b.xy))), 0.0, float(CL_TILE_PARTS - 1)));
 }
 
 // Tile of a fragment (gl_FragCoord.xy), clamped into the grid.

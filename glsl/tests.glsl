@@ -29,10 +29,17 @@ bool clSphereMeetsTileCone(ivec2 t, vec4 sph) {
 // depth range; spots also against the sphere around that box (Wronski 2016). In two parts, so
 // that the caller fetches a light's cone only when its sphere meets the box.
 // slopes = clTileSlopes(t), depths = the cluster's view depths (tiles.glsl clClusterSlices), hoisted by the caller.
-bool clSphereMeetsCluster(vec4 slopes, vec2 depths, vec4 sph, out vec3 lo, out vec3 hi) {
+
+// The cluster's depths clipped to the sphere's, [a, b] (a > b: they miss), with the margins
+// CL_D_REL of float32 depths.
+vec2 clSphereDepthsInCluster(vec2 depths, vec4 sph) {
   float dc = -sph.z;
-  float a = max(depths.x * (1.0 - CL_D_REL), dc - sph.w);
-  float b = depths.y < 0.0 ? dc + sph.w : min(depths.y * (1.0 + CL_D_REL), dc + sph.w);
+  return vec2(max(depths.x * (1.0 - CL_D_REL), dc - sph.w), depths.y < 0.0 ? dc + sph.w : min(depths.y * (1.0 + CL_D_REL), dc + sph.w));
+}
+
+bool clSphereMeetsCluster(vec4 slopes, vec2 depths, vec4 sph, out vec3 lo, out vec3 hi) {
+  vec2 ab = clSphereDepthsInCluster(depths, sph);
+  float a = ab.x, b = ab.y;
   lo = vec3(min(slopes.x * a, slopes.x * b), min(slopes.z * a, slopes.z * b), -b);
   hi = vec3(max(slopes.y * a, slopes.y * b), max(slopes.w * a, slopes.w * b), -a);
   if (a > b) return false;
@@ -42,8 +49,7 @@ bool clSphereMeetsCluster(vec4 slopes, vec2 depths, vec4 sph, out vec3 lo, out v
 
 // The view depths of sphere sph inside the pyramid of a tile with slopes `slopes`: its depths
 // dc +- h, narrowed by the pyramid's least distance from the centre (src/reference/bounds.js
-// sphereDepthsInTile, line by line, says why it is conservative; plaza lights evaluated per
-// reaching light 1.99 -> 1.92 at 16 slices).
+// sphereDepthsInTile, line by line, says why it is conservative).
 vec2 clSphereDepthsInTile(vec4 slopes, vec4 sph) {
   float dc = -sph.z, a = dc - sph.w, b = dc + sph.w;
   float gx = max(0.0, max(min(slopes.x * a, slopes.x * b) - sph.x, sph.x - max(slopes.y * a, slopes.y * b)));
@@ -51,6 +57,42 @@ vec2 clSphereDepthsInTile(vec4 slopes, vec4 sph) {
   float g = max(0.0, sqrt(gx * gx + gy * gy) - (sph.w + length(sph.xyz)) * (1.0 / 16384.0));
   float h = sqrt(max(0.0, sph.w * sph.w - g * g));
   return vec2(dc - h, dc + h);
+}
+
+// A tile cut into CL_TILE_PARTS (3) x CL_TILE_PARTS parts (records.glsl): the slopes of the cuts
+// in x and y, edges included (cut k at the pixel k / 3 of the way across the tile, as in
+// grid.glsl clPartOfPixel): column k spans x[k] .. x[k + 1].
+#if CL_TILE_PARTS != 3
+#error clTileParts and clSpherePartMask cut a tile into 3 x 3 parts (four cuts a side, one vec4)
+#endif
+struct ClParts { vec4 x; vec4 y; };
+
+ClParts clTileParts(ivec2 t) {
+  vec4 b = clTilePixels(t);
+  vec2 p1 = b.xy + (b.zw - b.xy) * (1.0 / 3.0), p2 = b.xy + (b.zw - b.xy) * (2.0 / 3.0);
+  return ClParts(vec4(clSlopeX(b.x), clSlopeX(p1.x), clSlopeX(p2.x), clSlopeX(b.z)), vec4(clSlopeY(b.y), clSlopeY(p1.y), clSlopeY(p2.y), clSlopeY(b.w)));
+}
+
+// The parts of a tile (bit x + 3 y) whose boxes between view depths ab (clSphereDepthsInCluster)
+// sphere sph meets (src/reference/bounds.js spherePartMask): test 4 for each part, with the
+// radius widened by (r + |c|) 2^-14, since a fragment's float32 projection may put it a
+// rounding error across a cut (one beyond the cut's plane by e in slope lies some e d from it,
+// and d < r + |c| for a point the sphere holds).
+uint clSpherePartMask(ClParts q, vec4 sph, vec2 ab) {
+  float a = ab.x, b = ab.y;
+  float r = sph.w + (sph.w + length(sph.xyz)) * (1.0 / 16384.0);
+  float ez = max(0.0, max(-b - sph.z, sph.z + a));
+  vec4 xa = q.x * a, xb = q.x * b, ya = q.y * a, yb = q.y * b;
+  vec3 gx = max(vec3(0.0), max(min(xa.xyz, xb.xyz) - sph.x, sph.x - max(xa.yzw, xb.yzw)));
+  vec3 gy = max(vec3(0.0), max(min(ya.xyz, yb.xyz) - sph.y, sph.y - max(ya.yzw, yb.yzw)));
+  vec3 room = vec3(r * r - ez * ez) - gx * gx; // what each column leaves for the row's distance
+  gy *= gy;
+  uint m = 0u;
+  for (int y = 0; y < 3; y++) {
+    bvec3 in3 = lessThanEqual(vec3(gy[y]), room);
+    m |= (uint(in3.x) | uint(in3.y) << 1 | uint(in3.z) << 2) << (3 * y);
+  }
+  return m;
 }
 
 // The spot part of test 4: the cone against the sphere around the clipped box [lo, hi].

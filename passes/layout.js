@@ -35,18 +35,28 @@ export const BOUNDS_PER_ROW = 256;
  * Cluster records (glsl/records.glsl): a record is one texel in each layer of an RGBA32UI array
  * texture, read as a run of uints. The header: uint 0 the cluster's light count (which may
  * exceed the capacity: overflow), uints 1 and 2 the float bits of the view depths d0, d1 the
- * entries' depths are measured in. Then one uint per light, entry k in uint RECORD_HEADER_UINTS + k:
- * its index (16 bits), and the first and last of DEPTH_STEPS steps of [d0, d1] its sphere's
- * depths touch (8 bits each), so that a fragment skips a light that cannot reach its depth
- * without fetching it. The compact pass writes up to 8 layers at a time (one render target
- * each), so a record of more layers takes a chain of passes of 7 layers each (the eighth target
- * carries the walk from pass to pass: passes/compact.js).
+ * entries' depth steps divide. Then one uint per light, entry k in uint RECORD_HEADER_UINTS + k:
+ * its index (16 bits), the mask of the tile's TILE_PARTS x TILE_PARTS parts (bit 16 + column +
+ * TILE_PARTS row) whose boxes inside the cluster its sphere meets, and the mask of the DEPTH_STEPS
+ * steps of [d0, d1] its sphere touches inside the tile's pyramid, so that a fragment skips (one
+ * AND) a light that cannot reach its part of the tile or its depth without fetching it. The compact pass writes up to 8 layers at a time (one render target
+ * each), so a record of more layers takes a chain of passes of 7 layers each (the eighth
+ * target carries the walk from pass to pass: passes/compact.js).
  */
 export const RECORD_HEADER_UINTS = 3;
 /** Entries per record layer (4 uints). */
 export const ENTRIES_PER_TEXEL = 4;
-/** Steps the depths [d0, d1] of a cluster are cut into for the entries' depth ranges. */
-export const DEPTH_STEPS = 256;
+/**
+ * Columns (and rows) of pixels a tile is cut into for the entries' masks of parts, and the steps
+ * the cluster's depths [d0, d1] are cut into for their masks of depth steps: 16 bits for the
+ * light, TILE_PARTS^2 + DEPTH_STEPS = 16 for the masks. Measured on the plaza at 4,096 lights,
+ * 320x180 (lights evaluated per reaching light, npm run profile -- --counts): the defaults (with
+ * the depth pre-pass) 1.80 with 256 depth steps and no parts, 1.52 with 2 x 2 parts and 12 steps,
+ * 1.42 with 3 x 3 and 7, 1.39 with 4 x 4 and none; 16 px tiles and 16 plain slices (thick
+ * clusters, where depth steps count) 2.31, 2.47, 2.65, 3.69.
+ */
+export const TILE_PARTS = 3;
+export const DEPTH_STEPS = 7;
 /** Render targets one compaction pass writes at most (MAX_DRAW_BUFFERS is 8 on the engines here, at least 4 anywhere). */
 export const MAX_PASS_LAYERS = 8;
 
@@ -114,11 +124,21 @@ export function depthSteps(a, b, d0, d1) {
 }
 
 /**
- * Put entry k (light i, depth steps [lo, hi]) into the record starting at words[base].
- * @param {Uint32Array} words @param {number} base @param {number} k @param {number} i @param {number} lo @param {number} hi
+ * Put entry k into the record starting at words[base] (glsl/records.glsl clEntry): light i in
+ * the tile's parts of mask m (bit column + TILE_PARTS row) and depth steps z = [first, last].
+ * @param {Uint32Array} words @param {number} base @param {number} k @param {number} i @param {number} m @param {[number, number]} z
  */
-export function writeRecordEntry(words, base, k, i, lo, hi) {
-  words[base + RECORD_HEADER_UINTS + k] = (i | (lo << 16) | (hi << 24)) >>> 0;
+export function writeRecordEntry(words, base, k, i, m, z) {
+  const steps = ((2 << z[1]) - 1) & ~((1 << z[0]) - 1);
+  words[base + RECORD_HEADER_UINTS + k] = (i | (m << 16) | (steps << (16 + TILE_PARTS * TILE_PARTS))) >>> 0;
+}
+
+/**
+ * The parts mask of entry k of the record starting at words[base] (CPU side of glsl/records.glsl).
+ * @param {Uint32Array} words @param {number} base @param {number} k
+ */
+export function readRecordParts(words, base, k) {
+  return (words[base + RECORD_HEADER_UINTS + k] >>> 16) & ((1 << (TILE_PARTS * TILE_PARTS)) - 1);
 }
 
 /**
@@ -177,7 +197,7 @@ export function layoutDefines(mask) {
   const d = {
     CL_LIGHT_TEXELS: LIGHT_TEXELS, CL_LIGHTS_PER_ROW: LIGHTS_PER_ROW, CL_SPOT_TEST: SPOT_TEST,
     CL_BOUNDS_TEXELS: BOUNDS_TEXELS, CL_BOUNDS_PER_ROW: BOUNDS_PER_ROW,
-    CL_RECORD_HEADER_UINTS: RECORD_HEADER_UINTS, CL_DEPTH_STEPS: DEPTH_STEPS,
+    CL_RECORD_HEADER_UINTS: RECORD_HEADER_UINTS, CL_TILE_PARTS: TILE_PARTS, CL_DEPTH_STEPS: DEPTH_STEPS,
     CL_REFINE: REFINE, CL_REFINE_BITS: REFINE_BITS, CL_LEVELS: LEVELS,
     CL_BITS: mask.bits, CL_MASK_FLOAT: mask.float,
   };

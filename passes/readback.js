@@ -3,7 +3,7 @@
 // signalled. Never called from update(); never stalls the frame.
 
 import { StateError } from '../gl/errors.js';
-import { BOUNDS_FLOATS, BOUNDS_RECORD, convertRecords, readRecordIndex } from './layout.js';
+import { BOUNDS_FLOATS, BOUNDS_RECORD, convertRecords, readRecordIndex, readRecordParts } from './layout.js';
 
 /**
  * @param {WebGL2RenderingContext} gl @param {import('../gl/tracker.js').Tracker} tracker
@@ -112,8 +112,8 @@ export function decodeTiles(words, tiles) {
 }
 
 /**
- * Decode cluster records (cluster order, glsl/records.glsl layout) into counts and light index lists
- * (the entries' depth steps left out: they only let a fragment skip a light).
+ * Decode cluster records (cluster order, glsl/records.glsl layout) into counts, light index lists
+ * and, beside each list, its entries' masks of the tile's parts (bit column + TILE_PARTS row).
  * Slots a tile does not use (j >= n: depth-aware culling) hold no cluster and read 0.
  * @param {Uint32Array} words @param {number} clusters @param {number} recordLayers @param {number} capacity
  * @param {{tiles: number, n: (t: number) => number}} [used] clusters each tile uses (default: all)
@@ -121,20 +121,21 @@ export function decodeTiles(words, tiles) {
 export function decodeRecords(words, clusters, recordLayers, capacity, used) {
   const stride = recordLayers * 4;
   const counts = new Uint32Array(clusters);
-  /** @type {number[][]} */ const lists = [];
+  /** @type {number[][]} */ const lists = [], parts = [];
   let sum = 0, max = 0, overflowed = 0, nonEmpty = 0;
   for (let c = 0; c < clusters; c++) {
     const base = c * stride, n = !used || Math.floor(c / used.tiles) < used.n(c % used.tiles) ? words[base] : 0;
     counts[c] = n;
-    const kept = Math.min(n, capacity), list = new Array(kept);
-    for (let k = 0; k < kept; k++) list[k] = readRecordIndex(words, base, k);
+    const kept = Math.min(n, capacity), list = new Array(kept), mask = new Array(kept);
+    for (let k = 0; k < kept; k++) { list[k] = readRecordIndex(words, base, k); mask[k] = readRecordParts(words, base, k); }
     lists.push(list);
+    parts.push(mask);
     sum += n; if (n > max) max = n; if (n > capacity) overflowed++; if (n) nonEmpty++;
   }
   const sorted = counts.filter((n) => n > 0).sort();
   const p99 = sorted.length ? sorted[Math.min(sorted.length - 1, Math.floor(0.99 * sorted.length))] : 0;
   return {
-    counts, lists,
+    counts, lists, parts,
     stats: {
       clusters, nonEmpty, lightClusterPairs: sum, meanPerCluster: sum / clusters, meanPerNonEmpty: nonEmpty ? sum / nonEmpty : 0,
       p99PerNonEmpty: p99, maxPerCluster: max, overflowed, capacity,

@@ -4,8 +4,8 @@
 // chunk). When a cluster overflows its record, the CPU also builds the tile and slice masks the
 // shader's fallback walks, so no light is dropped here either.
 
-import { convertRecords, depthSteps, writeRecordEntry } from '../passes/layout.js';
-import { lightBounds, sphereDepthsInTile, sphereMeetsCone, tileCone } from './reference/bounds.js';
+import { TILE_PARTS, convertRecords, depthSteps, writeRecordEntry } from '../passes/layout.js';
+import { lightBounds, sphereDepthsInTile, sphereMeetsCone, spherePartMask, tileCone } from './reference/bounds.js';
 import { referenceCull } from './reference/culler.js';
 import { clusterCoords, clusterSlices, plainTile, tileSlopes } from './reference/grid.js';
 
@@ -25,9 +25,10 @@ export function cpuRecords(g, layout, lights, capacity) {
     records[o] = list.length;
     f32[o + 1] = d0; f32[o + 2] = d1 < Infinity ? d1 : -1; // the header: the depths the entries' steps divide
     for (let k = 0; k < Math.min(capacity, list.length); k++) {
-      const l = lights[list[k]], [a, b] = sphereDepthsInTile(slopes, l.cx, l.cy, l.cz, l.r * (1 + 2 ** -10));
-      const [lo, hi] = depthSteps(a, b, f32[o + 1], d1);
-      writeRecordEntry(records, o, k, list[k], lo, hi);
+      // with the GPU's margins: the radius inflated as lightBounds.vert does, the depths as clSphereDepthsInCluster
+      const l = lights[list[k]], inflated = { ...l, r: l.r * (1 + 2 ** -10) + Math.hypot(l.cx, l.cy, l.cz) * 2 ** -18 };
+      const [a, b] = sphereDepthsInTile(slopes, l.cx, l.cy, l.cz, inflated.r);
+      writeRecordEntry(records, o, k, list[k], spherePartMask(g, tx, ty, TILE_PARTS, d0 * (1 - 2 ** -16), d1 * (1 + 2 ** -16), inflated), depthSteps(a, b, f32[o + 1], d1));
     }
     if (list.length > capacity) overflowed++;
   });

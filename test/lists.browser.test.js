@@ -2,11 +2,34 @@
 import { afterAll, describe, expect, test } from 'vitest';
 import { createClusteredLighting } from '../src/index.js';
 import { compareLists, makeGrid, referenceCull, viewLights } from '../src/reference/index.js';
+import { clusterCoords, clusterSlices, plainTile } from '../src/reference/grid.js';
+import { spherePartMask } from '../src/reference/bounds.js';
+import { TILE_PARTS } from '../passes/layout.js';
 import { camera, makeContext } from './helpers/gpu.js';
 import { randomScene } from './helpers/scenes.js';
 import { mulberry32 } from '../scenes/random.js';
 
 const SEEDS = Array.from({ length: 24 }, (_, i) => i + 1);
+
+/**
+ * Entries whose mask of the tile's parts is wrong: missing a part the exact sphere meets
+ * (float64, no margin: a light lost there), or, for a light of the reference list, holding a part
+ * that even a sphere grown by 2^-8 of (r + |c|) misses (a mask no tighter than the margins
+ * allow; the few lights the GPU's margins add to a list may hold any part).
+ */
+function wrongParts(g, vl, got, ref) {
+  const tile = plainTile(g), wrong = [];
+  got.lists.forEach((list, c) => {
+    const [tx, ty, j] = clusterCoords(g, c), { d0, d1 } = clusterSlices(g, tile, j);
+    list.forEach((i, k) => {
+      const exact = spherePartMask(g, tx, ty, TILE_PARTS, d0, d1, vl[i], 0);
+      const loose = ref.lists[c].includes(i) ? spherePartMask(g, tx, ty, TILE_PARTS, d0 * (1 - 2 ** -12), d1 * (1 + 2 ** -12), vl[i], 2 ** -8) : (1 << (TILE_PARTS * TILE_PARTS)) - 1;
+      const m = got.parts[c][k];
+      if (((exact & ~m) || (m & ~loose)) && wrong.length < 5) wrong.push(`cluster ${c} light ${i}: mask ${m.toString(2)}, exact ${exact.toString(2)}, loose ${loose.toString(2)}`);
+    });
+  });
+  return wrong;
+}
 const summary = [];
 
 describe.each([
@@ -27,8 +50,10 @@ describe.each([
     // the grid the module used (near/far read from the float32 matrix), rebuilt independently
     const g = makeGrid({ width: s.width, height: s.height, tileSize: s.tileSize, slices: s.slices, near: got.grid.near, far: got.grid.far, projection: cam.projection });
     expect(g).toEqual(got.grid);
-    const ref = referenceCull(g, viewLights(cam.view, cl.packedLights, s.lights.length));
+    const vl = viewLights(cam.view, cl.packedLights, s.lights.length);
+    const ref = referenceCull(g, vl);
     const cmp = compareLists(ref, { ...got, capacity: cl.capacity });
+    expect(wrongParts(g, vl, got, ref)).toEqual([]);
     summary.push({ ...opt, seed, lights: s.lights.length, clusters: cmp.clusters, refPairs: cmp.refPairs, extra: cmp.extraPairs, fp: cmp.falsePositiveRatio, cases: Object.keys(s.cases).join(',') });
     expect(cmp.examples).toEqual([]);
     expect(cmp.falseNegatives).toBe(0);

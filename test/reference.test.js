@@ -6,8 +6,9 @@ import { LIGHT_FLOATS } from '../src/index.js';
 import { checkLight, clusterIndex, makeGrid, referenceCull, sliceOfDepth, slopeOfPixelX, spotSphere, tileOfPixel, viewLights } from '../src/reference/index.js';
 import { mulberry32 } from '../scenes/random.js';
 import { packLight } from '../src/lights.js';
-import { slopeOfPixelY, tileSlopes } from '../src/reference/grid.js';
-import { sphereDepthsInTile } from '../src/reference/bounds.js';
+import { clusterSlices, partOfPixel, pixelOfSlopeX, pixelOfSlopeY, plainTile, slopeOfPixelY, tileSlopes } from '../src/reference/grid.js';
+import { sphereDepthsInTile, spherePartMask } from '../src/reference/bounds.js';
+import { TILE_PARTS } from '../passes/layout.js';
 import { randomScene } from './helpers/scenes.js';
 
 /** Does light i (packed, world space) reach world point p with a non-zero contribution? */
@@ -52,14 +53,52 @@ describe('reference culler is conservative (point sampling)', () => {
         if (!reaches(packed, i, w)) continue;
         checked++;
         if (!list.includes(i) && misses.length < 5) misses.push(`light ${i} at pixel (${px}, ${py}) depth ${d}`);
-        // the depths a record entry keeps for the light (sphereDepthsInTile) hold the point's depth
+        // the depths (sphereDepthsInTile) and the parts of the tile (spherePartMask, exact) a record
+        // entry keeps for the light hold the point's
         const L = vl[i], [a, b] = sphereDepthsInTile(tileSlopes(g, tx, ty), L.cx, L.cy, L.cz, L.r);
         if (!(d >= a && d <= b) && depthMisses.length < 5) depthMisses.push(`light ${i} at pixel (${px}, ${py}) depth ${d} outside [${a}, ${b}]`);
+        const j = sliceOfDepth(g, d), { d0, d1 } = clusterSlices(g, plainTile(g), j), [qx, qy] = partOfPixel(g, tx, ty, TILE_PARTS, px, py);
+        if (!(spherePartMask(g, tx, ty, TILE_PARTS, d0, d1, L, 0) & (1 << (qx + TILE_PARTS * qy))) && depthMisses.length < 5) depthMisses.push(`light ${i} at pixel (${px}, ${py}) depth ${d}: part (${qx}, ${qy}) not in the mask`);
       }
     }
     expect(misses).toEqual([]);
     expect(depthMisses).toEqual([]);
     expect(checked).toBeGreaterThan(100);
+  });
+});
+
+describe('parts of a tile a sphere meets (spherePartMask, the record entries\' masks)', () => {
+  // Spheres beside, across and around random clusters of a 320x180 grid; points drawn in the
+  // sphere, those inside the cluster (its tile's pixels, its depths) must find their part's bit
+  // in the mask, and the mask leaves parts out where the sphere covers only some of the tile.
+  test('holds the part of every point of the sphere inside the cluster, and leaves parts out', () => {
+    const projection = mat4.perspective(mat4.create(), 1, 320 / 180, 0.1, 200);
+    const g = makeGrid({ width: 320, height: 180, tileSize: 15, slices: 16, near: 0.1, far: 200, projection });
+    const r = mulberry32(77), tile = plainTile(g);
+    let inside = 0, partial = 0;
+    const misses = [];
+    for (let k = 0; k < 1200; k++) {
+      const tx = Math.floor(r() * g.tilesX), ty = Math.floor(r() * g.tilesY), j = 1 + Math.floor(r() * (g.slices - 1));
+      const { d0, d1 } = clusterSlices(g, tile, j);
+      const d = d0 + (d1 - d0) * r(), across = (slopeOfPixelX(g, g.tileSize) - slopeOfPixelX(g, 0)) * d; // a tile's width at depth d
+      const rad = across * (0.1 + 1.5 * r());
+      const sx = slopeOfPixelX(g, (tx + 3 * r() - 1) * g.tileSize), sy = slopeOfPixelY(g, (ty + 3 * r() - 1) * g.tileSize);
+      const L = { cx: sx * d, cy: sy * d, cz: -d, r: rad };
+      const m = spherePartMask(g, tx, ty, TILE_PARTS, d0, d1, /** @type {any} */ (L), 0);
+      if (m !== 0 && m !== (1 << (TILE_PARTS * TILE_PARTS)) - 1) partial++;
+      for (let n = 0; n < 3000; n++) {
+        const x = L.cx + rad * (2 * r() - 1), y = L.cy + rad * (2 * r() - 1), z = L.cz + rad * (2 * r() - 1);
+        if ((x - L.cx) ** 2 + (y - L.cy) ** 2 + (z - L.cz) ** 2 > rad * rad) continue;
+        const pd = -z, px = pixelOfSlopeX(g, x / pd), py = pixelOfSlopeY(g, y / pd);
+        if (!(pd >= d0 && pd <= d1 && px < g.width && py < g.height && Math.floor(px / g.tileSize) === tx && Math.floor(py / g.tileSize) === ty)) continue;
+        inside++;
+        const [qx, qy] = partOfPixel(g, tx, ty, TILE_PARTS, px, py);
+        if (!(m & (1 << (qx + TILE_PARTS * qy))) && misses.length < 5) misses.push(`tile (${tx}, ${ty}) slice ${j}, sphere (${L.cx}, ${L.cy}, ${L.cz}) r ${rad}: part (${qx}, ${qy}) of pixel (${px}, ${py}) not in ${m.toString(2)}`);
+      }
+    }
+    expect(misses).toEqual([]);
+    expect(inside).toBeGreaterThan(10000);
+    expect(partial).toBeGreaterThan(100);
   });
 });
 

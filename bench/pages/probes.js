@@ -54,7 +54,7 @@ void main() {
       ivec2 sc = texelFetch(uBucketCells, b, 0).xy;
       for (int k = sc.x; k < sc.x + sc.y; k++) if (reaches(vPos, texelFetch(uBucketIndices, ivec2(k & 4095, k >> 12), 0).x)) reach += 1.0;
     }
-    // alpha: 1 + the entries the fragment walks (those it skips by their depth steps included)
+    // alpha: 1 + the entries the fragment walks (those it skips by their parts masks included)
     outColor = vec4(evaluated, reach, found, 1.0 + (walk ? evaluated : entries));
   }
 }
@@ -160,7 +160,7 @@ export function createProbes(gl, cl, mesh, width, height) {
         fragments,
         evaluatedPerFragment: { mean: fragments ? sumEval / fragments : 0, p99: pick(0.99), max: evaluated.length ? evaluated[evaluated.length - 1] : 0 },
         reachingPerFragment: { mean: fragments ? sumReach / fragments : 0, max: maxReach },
-        // entries walked (an entry whose depth steps miss the fragment is skipped unfetched: not evaluated)
+        // entries walked (an entry whose parts mask misses the fragment is skipped unfetched: not evaluated)
         walkedPerFragment: { mean: fragments ? sumWalked / fragments : 0 },
         // Ratio of means (sum evaluated / sum reaching): defined even where a fragment has no light.
         falsePositiveRatio: sumReach ? sumEval / sumReach : null,

@@ -12,7 +12,7 @@
 //              the sphere around that box (Wronski 2016). Each test is conservative, so no
 //              light that reaches a point of C is ever left out.
 
-import { REFINE, fineSliceOfDepth, pixelOfSlopeX, pixelOfSlopeY, tileSlopes } from './grid.js';
+import { REFINE, fineSliceOfDepth, pixelOfSlopeX, pixelOfSlopeY, tileParts, tileSlopes } from './grid.js';
 
 /**
  * A light in view space, as the culling sees it.
@@ -176,4 +176,27 @@ export function lightMeetsCluster(g, tx, ty, d0, d1, l) {
   const vv = mx * mx + my * my + mz * mz;
   const closest = l.cosOuter * Math.sqrt(Math.max(0, vv - v1 * v1)) - v1 * l.sinOuter;
   return !(closest > rho || v1 > rho + l.range || v1 < -rho);
+}
+
+/**
+ * The parts of tile (tx, ty) (bit column + parts * row, grid.js tileParts) whose boxes between
+ * view depths d0 and d1 the light's sphere meets: test 4 for each part. `widen` grows the radius
+ * by that fraction of (r + |c|): the GPU's 2^-14 (glsl/tests.glsl clSpherePartMask follows this
+ * line by line) lets a fragment's float32 projection land a rounding error across a cut; 0 gives
+ * the exact parts.
+ * @param {import('./grid.js').Grid} g @param {number} tx @param {number} ty @param {number} parts
+ * @param {number} d0 @param {number} d1 @param {ViewLight} l @param {number} [widen]
+ */
+export function spherePartMask(g, tx, ty, parts, d0, d1, l, widen = 2 ** -14) {
+  const dc = -l.cz, a = Math.max(d0, dc - l.r), b = Math.min(d1, dc + l.r);
+  if (a > b) return 0;
+  const cuts = tileParts(g, tx, ty, parts);
+  const r = l.r + (l.r + Math.hypot(l.cx, l.cy, l.cz)) * widen;
+  const ez = Math.max(0, -b - l.cz, l.cz + a);
+  /** @param {number[]} s @param {number} c */
+  const gaps = (s, c) => s.slice(0, parts).map((s0, k) => Math.max(0, Math.min(s0 * a, s0 * b) - c, c - Math.max(s[k + 1] * a, s[k + 1] * b)));
+  const ex = gaps(cuts.x, l.cx), ey = gaps(cuts.y, l.cy);
+  let m = 0;
+  for (let y = 0; y < parts; y++) for (let x = 0; x < parts; x++) if (ex[x] * ex[x] + ey[y] * ey[y] <= r * r - ez * ez) m |= 1 << (x + parts * y);
+  return m;
 }

@@ -275,3 +275,36 @@ export function tileSlopes(g, tx, ty) {
     slopeOfPixelY(g, ty * T), slopeOfPixelY(g, Math.min((ty + 1) * T, g.height)),
   ];
 }
+
+/**
+ * Tile (tx, ty) cut into `parts` x `parts` parts at the pixels k / parts of the way across it (the
+ * last column/row of tiles ends at the viewport edge, as in tileSlopes): the slopes of the cuts
+ * in x and in y, edges included (parts + 1 each; glsl/tests.glsl clTileParts).
+ * @param {Grid} g @param {number} tx @param {number} ty @param {number} parts
+ * @returns {{x: number[], y: number[]}}
+ */
+export function tileParts(g, tx, ty, parts) {
+  const T = g.tileSize, x0 = tx * T, y0 = ty * T, x1 = Math.min((tx + 1) * T, g.width), y1 = Math.min((ty + 1) * T, g.height);
+  const x = [], y = [];
+  for (let k = 0; k <= parts; k++) {
+    x.push(slopeOfPixelX(g, k === parts ? x1 : x0 + (x1 - x0) * (k / parts)));
+    y.push(slopeOfPixelY(g, k === parts ? y1 : y0 + (y1 - y0) * (k / parts)));
+  }
+  return { x, y };
+}
+
+/**
+ * The part (column, row) of tile (tx, ty)'s `parts` x `parts` that pixel (px, py) lies in, the
+ * pixel clamped into the viewport first (glsl/grid.glsl clPartOfPixel).
+ * @param {Grid} g @param {number} tx @param {number} ty @param {number} parts @param {number} px @param {number} py
+ * @returns {[number, number]}
+ */
+export function partOfPixel(g, tx, ty, parts, px, py) {
+  const T = g.tileSize;
+  /** @param {number} p @param {number} t @param {number} size */
+  const part = (p, t, size) => {
+    const lo = t * T, hi = Math.min((t + 1) * T, size), q = Math.min(size - 0.5, Math.max(0, p));
+    return Math.min(parts - 1, Math.max(0, Math.floor((q - lo) * (parts / (hi - lo)))));
+  };
+  return [part(px, tx, g.width), part(py, ty, g.height)];
+}
