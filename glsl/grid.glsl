@@ -43,9 +43,9 @@ vec4 clTileSlopes(ivec2 t) {
   return vec4(clSlopeX(p.x), clSlopeX(p.z), clSlopeY(p.y), clSlopeY(p.w));
 }
 
-// The column and row of tile t's CL_TILE_PARTS x CL_TILE_PARTS parts that pixel p lies in, p
-// clamped into the viewport first (as a fragment's is, clustered.glsl clCellOf): monotonic in p,
-// so that the parts of a light's pixel rectangle hold those of every pixel inside it.
+// The column and row of tile t's CL_TILE_PARTS x CL_TILE_PARTS parts (records.glsl) that pixel p
+// lies in, p clamped into the viewport first (as a fragment's is, clustered.glsl clCellOf); the
+// cuts lie where tests.glsl clTileParts puts them.
 uvec2 clPartOfPixel(ivec2 t, vec2 p) {
   vec4 b = clTilePixels(t);
   vec2 q = clamp(p, vec2(0.0), clScreen.xy - 0.5);

@@ -37,39 +37,28 @@ const uint CL_ENTRY_STEPS = 16u + uint(CL_TILE_PARTS * CL_TILE_PARTS);
 #endif
 
 // The entry bits of a fragment's place: part s (column, row) of its tile, depth step z.
-uint clPlaceBits(uvec2 s, uint z) {
-  uint q = 1u << (16u + s.x + uint(CL_TILE_PARTS) * s.y);
-#if CL_DEPTH_STEPS > 0
-  q |= 1u << (CL_ENTRY_STEPS + z);
-#endif
-  return q;
-}
+uint clPlaceBits(uvec2 s, uint z) { return (1u << (16u + s.x + uint(CL_TILE_PARTS) * s.y)) | (1u << (CL_ENTRY_STEPS + z)); }
 
 // Does entry e hold the fragment's place q (clPlaceBits)?
 bool clEntryHolds(uint e, uint q) { return (e & q) == q; }
 
 // The depth step of view depth d in [d0, d1] (d1 < 0: open, every depth is step 0).
 uint clDepthStep(float d, float d0, float d1) {
-  if (!(d1 > d0) || CL_DEPTH_STEPS == 0) return 0u;
+  if (!(d1 > d0)) return 0u;
   return uint(clamp((d - d0) * (float(CL_DEPTH_STEPS) / (d1 - d0)), 0.0, float(CL_DEPTH_STEPS - 1)));
 }
 
 // The depth steps [lo, hi] that depths [a, b] touch, half a step wider each way (float rounding
 // here and in clDepthStep never loses a depth); every step for an open range.
 uvec2 clDepthSteps(float a, float b, float d0, float d1) {
-  if (!(d1 > d0)) return uvec2(0u, uint(max(CL_DEPTH_STEPS - 1, 0)));
-  float k = float(CL_DEPTH_STEPS) / (d1 - d0), top = float(max(CL_DEPTH_STEPS - 1, 0));
+  if (!(d1 > d0)) return uvec2(0u, uint(CL_DEPTH_STEPS - 1));
+  float k = float(CL_DEPTH_STEPS) / (d1 - d0), top = float(CL_DEPTH_STEPS - 1);
   return uvec2(clamp(floor((a - d0) * k - 0.5), 0.0, top), clamp(floor((b - d0) * k + 0.5), 0.0, top));
 }
 
 // Bits lo .. hi of a mask (hi < 31).
 uint clBitRun(uvec2 r) { return ((2u << r.y) - 1u) & ~((1u << r.x) - 1u); }
 
-// The entry of light i in the parts of mask m (bit x + CL_TILE_PARTS y) and depth steps z (passes/layout.js writeRecordEntry).
-uint clEntry(int i, uint m, uvec2 z) {
-  uint e = uint(i) | (m << 16);
-#if CL_DEPTH_STEPS > 0
-  e |= clBitRun(z) << CL_ENTRY_STEPS;
-#endif
-  return e;
-}
+// The entry of light i in the parts of mask m (bit x + CL_TILE_PARTS y) and depth steps z =
+// [first, last] (passes/layout.js writeRecordEntry).
+uint clEntry(int i, uint m, uvec2 z) { return uint(i) | (m << 16) | (clBitRun(z) << CL_ENTRY_STEPS); }

@@ -39,9 +39,10 @@ export const BOUNDS_PER_ROW = 256;
  * its index (16 bits), the mask of the tile's TILE_PARTS x TILE_PARTS parts (bit 16 + column +
  * TILE_PARTS row) whose boxes inside the cluster its sphere meets, and the mask of the DEPTH_STEPS
  * steps of [d0, d1] its sphere touches inside the tile's pyramid, so that a fragment skips (one
- * AND) a light that cannot reach its part of the tile or its depth without fetching it. The compact pass writes up to 8 layers at a time (one render target
- * each), so a record of more layers takes a chain of passes of 7 layers each (the eighth
- * target carries the walk from pass to pass: passes/compact.js).
+ * AND) a light that cannot reach its part of the tile or its depth without fetching it. The
+ * compact pass writes up to 8 layers at a time (one render target each), so a record of more
+ * layers takes a chain of passes of 7 layers each (the eighth target carries the walk from pass
+ * to pass: passes/compact.js).
  */
 export const RECORD_HEADER_UINTS = 3;
 /** Entries per record layer (4 uints). */

@@ -285,7 +285,7 @@ export function createClusteredLighting(gl, options) {
      */
     onRestored(listener) { alive(); return restoredListeners.add(listener); },
 
-    /** This frame's cluster records: counts, index lists (up to capacity) and statistics. Async, never stalls. */
+    /** This frame's cluster records: counts, index lists (up to capacity), the entries' masks of the tile's parts, and statistics. Async, never stalls. */
     readClusters: readback.readClusters,
     /** This frame's light bounds (view-space sphere, tile rectangle, slice range per light). Async. */
     readBounds: readback.readBounds,

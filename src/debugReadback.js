@@ -39,8 +39,9 @@ export function debugReadback(gl, tracker, state, alive) {
   };
   return {
     /**
-     * This frame's cluster records: counts, index lists (up to capacity) and statistics, by
-     * cluster index (src/reference/grid.js), and with depth-aware culling what each tile serves.
+     * This frame's cluster records: counts, index lists (up to capacity), each entry's mask of
+     * the tile's parts (passes/layout.js TILE_PARTS) and statistics, by cluster index
+     * (src/reference/grid.js), and with depth-aware culling what each tile serves.
      * @returns {Promise<ReturnType<typeof decodeRecords> & {grid: import('./reference/grid.js').Grid, frame: number, lightCount: number,
      *   tiles: import('./reference/grid.js').TileClusters[] | null}>}
      */
