@@ -108,7 +108,7 @@ void main() {
   // The masks of each light written (records.glsl), after the walk: inside it SwiftShader ran
   // this for every candidate (under a lane mask), 10-17 ms more of a 30 ms pass at 4,096 plaza
   // lights; here it runs for the lights kept.
-  ClParts parts = clTileParts(vTile);
+  ClParts parts = clTileParts(vTile, slopes);
   for (int k = first; k < min(count, kHi); k++) {
     int u = clRecordUint(k) - uLo;
     int i = int(rec[u >> 2][u & 3]);

@@ -44,12 +44,11 @@ vec4 clTileSlopes(ivec2 t) {
 }
 
 // The column and row of tile t's CL_TILE_PARTS x CL_TILE_PARTS parts (records.glsl) that pixel p
-// lies in, p clamped into the viewport first (as a fragment's is, clustered.glsl clCellOf); the
-// cuts lie where tests.glsl clTileParts puts them.
+// of the tile lies in (p inside the viewport: clustered.glsl clCellOf clamps it); the cuts lie
+// where tests.glsl clTileParts puts them.
 uvec2 clPartOfPixel(ivec2 t, vec2 p) {
   vec4 b = clTilePixels(t);
-  vec2 q = clamp(p, vec2(0.0), clScreen.xy - 0.5);
-  return uvec2(clamp(floor((q - b.xy) * (float(CL_TILE_PARTS) / (b.zw - b.xy))), 0.0, float(CL_TILE_PARTS - 1)));
+  return uvec2(clamp(floor((p - b.xy) * (float(CL_TILE_PARTS) / (b.zw - b.xy))), 0.0, float(CL_TILE_PARTS - 1)));
 }
 
 // Tile of a fragment (gl_FragCoord.xy), clamped into the grid.

@@ -61,16 +61,17 @@ vec2 clSphereDepthsInTile(vec4 slopes, vec4 sph) {
 
 // A tile cut into CL_TILE_PARTS (3) x CL_TILE_PARTS parts (records.glsl): the slopes of the cuts
 // in x and y, edges included (cut k at the pixel k / 3 of the way across the tile, as in
-// grid.glsl clPartOfPixel): column k spans x[k] .. x[k + 1].
+// grid.glsl clPartOfPixel; the edges are the tile's, slopes = clTileSlopes): column k spans
+// x[k] .. x[k + 1].
 #if CL_TILE_PARTS != 3
 #error clTileParts and clSpherePartMask cut a tile into 3 x 3 parts (four cuts a side, one vec4)
 #endif
 struct ClParts { vec4 x; vec4 y; };
 
-ClParts clTileParts(ivec2 t) {
+ClParts clTileParts(ivec2 t, vec4 slopes) {
   vec4 b = clTilePixels(t);
   vec2 p1 = b.xy + (b.zw - b.xy) * (1.0 / 3.0), p2 = b.xy + (b.zw - b.xy) * (2.0 / 3.0);
-  return ClParts(vec4(clSlopeX(b.x), clSlopeX(p1.x), clSlopeX(p2.x), clSlopeX(b.z)), vec4(clSlopeY(b.y), clSlopeY(p1.y), clSlopeY(p2.y), clSlopeY(b.w)));
+  return ClParts(vec4(slopes.x, clSlopeX(p1.x), clSlopeX(p2.x), slopes.y), vec4(slopes.z, clSlopeY(p1.y), clSlopeY(p2.y), slopes.w));
 }
 
 // The parts of a tile (bit x + 3 y) whose boxes between view depths ab (clSphereDepthsInCluster)

@@ -263,17 +263,24 @@ export function pixelOfSlopeY(g, s) {
 }
 
 /**
- * Slopes bounding tile (tx, ty): [sx0, sx1, sy0, sy1]. The last tile column/row ends at the
- * viewport edge, not at a whole tile.
+ * Pixels bounding tile (tx, ty): [x0, y0, x1, y1]. The last tile column/row ends at the viewport
+ * edge, not at a whole tile (glsl/grid.glsl clTilePixels).
+ * @param {Grid} g @param {number} tx @param {number} ty
+ * @returns {[number, number, number, number]}
+ */
+export function tilePixels(g, tx, ty) {
+  const T = g.tileSize;
+  return [tx * T, ty * T, Math.min((tx + 1) * T, g.width), Math.min((ty + 1) * T, g.height)];
+}
+
+/**
+ * Slopes bounding tile (tx, ty): [sx0, sx1, sy0, sy1].
  * @param {Grid} g @param {number} tx @param {number} ty
  * @returns {[number, number, number, number]}
  */
 export function tileSlopes(g, tx, ty) {
-  const T = g.tileSize;
-  return [
-    slopeOfPixelX(g, tx * T), slopeOfPixelX(g, Math.min((tx + 1) * T, g.width)),
-    slopeOfPixelY(g, ty * T), slopeOfPixelY(g, Math.min((ty + 1) * T, g.height)),
-  ];
+  const [x0, y0, x1, y1] = tilePixels(g, tx, ty);
+  return [slopeOfPixelX(g, x0), slopeOfPixelX(g, x1), slopeOfPixelY(g, y0), slopeOfPixelY(g, y1)];
 }
 
 /**
@@ -284,7 +291,7 @@ export function tileSlopes(g, tx, ty) {
  * @returns {{x: number[], y: number[]}}
  */
 export function tileParts(g, tx, ty, parts) {
-  const T = g.tileSize, x0 = tx * T, y0 = ty * T, x1 = Math.min((tx + 1) * T, g.width), y1 = Math.min((ty + 1) * T, g.height);
+  const [x0, y0, x1, y1] = tilePixels(g, tx, ty);
   const x = [], y = [];
   for (let k = 0; k <= parts; k++) {
     x.push(slopeOfPixelX(g, k === parts ? x1 : x0 + (x1 - x0) * (k / parts)));
@@ -294,17 +301,14 @@ export function tileParts(g, tx, ty, parts) {
 }
 
 /**
- * The part (column, row) of tile (tx, ty)'s `parts` x `parts` that pixel (px, py) lies in, the
- * pixel clamped into the viewport first (glsl/grid.glsl clPartOfPixel).
+ * The part (column, row) of tile (tx, ty)'s `parts` x `parts` that pixel (px, py) of the tile
+ * lies in (glsl/grid.glsl clPartOfPixel).
  * @param {Grid} g @param {number} tx @param {number} ty @param {number} parts @param {number} px @param {number} py
  * @returns {[number, number]}
  */
 export function partOfPixel(g, tx, ty, parts, px, py) {
-  const T = g.tileSize;
-  /** @param {number} p @param {number} t @param {number} size */
-  const part = (p, t, size) => {
-    const lo = t * T, hi = Math.min((t + 1) * T, size), q = Math.min(size - 0.5, Math.max(0, p));
-    return Math.min(parts - 1, Math.max(0, Math.floor((q - lo) * (parts / (hi - lo)))));
-  };
-  return [part(px, tx, g.width), part(py, ty, g.height)];
+  const [x0, y0, x1, y1] = tilePixels(g, tx, ty);
+  /** @param {number} p @param {number} lo @param {number} hi */
+  const part = (p, lo, hi) => Math.min(parts - 1, Math.max(0, Math.floor((p - lo) * (parts / (hi - lo)))));
+  return [part(px, x0, x1), part(py, y0, y1)];
 }
