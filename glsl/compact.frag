@@ -113,8 +113,13 @@ void main() {
     int u = clRecordUint(k) - uLo;
     int i = int(rec[u >> 2][u & 3]);
     vec4 sph = clBoundsTexel(i, CL_BOUNDS_SPHERE);
-    vec2 d = clSphereDepthsInTile(slopes, sph);
-    rec[u >> 2][u & 3] = clEntry(i, clSpherePartMask(parts, sph, clSphereDepthsInCluster(cs.zw, sph)), clDepthSteps(d.x, d.y, cs.z, cs.w));
+    vec2 d = clSphereDepthsInTile(slopes, sph), ab = clSphereDepthsInCluster(cs.zw, sph);
+    uint pm = clSpherePartMask(parts, sph, ab);
+#if CL_SPOTS
+    vec4 sl = clBoundsTexel(i, CL_BOUNDS_SLICES);
+    if (clIsSpot(sl.z)) pm = clConePartMask(pm, parts, ab, clCutMargin(sph), sl.zw, clBoundsTexel(i, CL_BOUNDS_APEX), clBoundsTexel(i, CL_BOUNDS_AXIS).xyz);
+#endif
+    rec[u >> 2][u & 3] = clEntry(i, pm, clDepthSteps(d.x, d.y, cs.z, cs.w));
   }
   if (clPass == 0) rec[0].xyz = uvec3(uint(count), floatBitsToUint(cs.z), floatBitsToUint(cs.w));
   if (chain) rec[CL_PASS_LAYERS - 1] = uvec4(uint(count), uint(max(wrote, 0)), 0u, 0u);

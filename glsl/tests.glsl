@@ -47,6 +47,11 @@ bool clSphereMeetsCluster(vec4 slopes, vec2 depths, vec4 sph, out vec3 lo, out v
   return dot(e, e) <= sph.w * sph.w;
 }
 
+// How far a fragment whose float32 projection puts it inside a tile (or one of its parts) may lie
+// outside the exact pyramid: (r + |c|) 2^-14 for a point of sphere sph (one beyond a cut's plane
+// by e in slope lies some e d from it, and d < r + |c| for a point the sphere holds).
+float clCutMargin(vec4 sph) { return (sph.w + length(sph.xyz)) * (1.0 / 16384.0); }
+
 // The view depths of sphere sph inside the pyramid of a tile with slopes `slopes`: its depths
 // dc +- h, narrowed by the pyramid's least distance from the centre (src/reference/bounds.js
 // sphereDepthsInTile, line by line, says why it is conservative).
@@ -54,7 +59,7 @@ vec2 clSphereDepthsInTile(vec4 slopes, vec4 sph) {
   float dc = -sph.z, a = dc - sph.w, b = dc + sph.w;
   float gx = max(0.0, max(min(slopes.x * a, slopes.x * b) - sph.x, sph.x - max(slopes.y * a, slopes.y * b)));
   float gy = max(0.0, max(min(slopes.z * a, slopes.z * b) - sph.y, sph.y - max(slopes.w * a, slopes.w * b)));
-  float g = max(0.0, sqrt(gx * gx + gy * gy) - (sph.w + length(sph.xyz)) * (1.0 / 16384.0));
+  float g = max(0.0, sqrt(gx * gx + gy * gy) - clCutMargin(sph));
   float h = sqrt(max(0.0, sph.w * sph.w - g * g));
   return vec2(dc - h, dc + h);
 }
@@ -75,13 +80,12 @@ ClParts clTileParts(ivec2 t, vec4 slopes) {
 }
 
 // The parts of a tile (bit x + 3 y) whose boxes between view depths ab (clSphereDepthsInCluster)
-// sphere sph meets (src/reference/bounds.js spherePartMask): test 4 for each part, with the
-// radius widened by (r + |c|) 2^-14, since a fragment's float32 projection may put it a
-// rounding error across a cut (one beyond the cut's plane by e in slope lies some e d from it,
-// and d < r + |c| for a point the sphere holds).
+// sphere sph meets (src/reference/bounds.js lightPartMask): test 4 for each part, with the
+// radius widened by clCutMargin, since a fragment's float32 projection may put it a rounding
+// error across a cut.
 uint clSpherePartMask(ClParts q, vec4 sph, vec2 ab) {
   float a = ab.x, b = ab.y;
-  float r = sph.w + (sph.w + length(sph.xyz)) * (1.0 / 16384.0);
+  float r = sph.w + clCutMargin(sph);
   float ez = max(0.0, max(-b - sph.z, sph.z + a));
   vec4 xa = q.x * a, xb = q.x * b, ya = q.y * a, yb = q.y * b;
   vec3 gx = max(vec3(0.0), max(min(xa.xyz, xb.xyz) - sph.x, sph.x - max(xa.yzw, xb.yzw)));
@@ -104,4 +108,32 @@ bool clConeMeetsBox(vec3 lo, vec3 hi, vec2 cone, vec4 apex, vec3 axis) {
   float closest = cone.x * sqrt(max(0.0, dot(m, m) - v1 * v1)) - v1 * cone.y;
   float range = apex.w * (1.0 + CL_R_REL);
   return !(closest > rho || v1 > rho + range || v1 < -rho);
+}
+
+// A spot's parts: those of mask m (clSpherePartMask) whose boxes between depths ab its cone meets
+// too (clConeMeetsBox for each part's box, grown by margin w = clCutMargin in x and y, as the
+// sphere's radius is). Spots are 40 % of the random box scenes' lights, and the sphere around a
+// wide cone covers parts the cone never lights. clConeMeetsBox is written out here for the three
+// boxes of a row at once (vec3 lanes): a loop over nine parts, indexing the cut vectors by its
+// counter, cost compaction 3-5 ms more of 11-13 at 2,048 box-scene lights in SwiftShader.
+bvec3 clConeMeetsRow(vec3 x0, vec3 x1, vec2 y, vec2 z, vec2 cone, vec4 apex, vec3 axis) {
+  vec3 mx = 0.5 * (x0 + x1) - apex.x, ex = x1 - x0;
+  float my = 0.5 * (y.x + y.y) - apex.y, mz = 0.5 * (z.x + z.y) - apex.z, ey = y.y - y.x, ez = z.y - z.x;
+  vec3 rho = 0.5 * sqrt(ex * ex + (ey * ey + ez * ez)) * (1.0 + CL_R_REL) + length(apex.xyz) * CL_R_ABS;
+  vec3 v1 = mx * axis.x + (my * axis.y + mz * axis.z);
+  vec3 closest = cone.x * sqrt(max(vec3(0.0), mx * mx + (my * my + mz * mz) - v1 * v1)) - v1 * cone.y;
+  float range = apex.w * (1.0 + CL_R_REL);
+  return not(bvec3(uvec3(greaterThan(closest, rho)) | uvec3(greaterThan(v1, rho + range)) | uvec3(lessThan(v1, -rho))));
+}
+
+uint clConePartMask(uint m, ClParts q, vec2 ab, float w, vec2 cone, vec4 apex, vec3 axis) {
+  float a = ab.x, b = ab.y;
+  vec4 x0 = min(q.x * a, q.x * b) - w, x1 = max(q.x * a, q.x * b) + w;
+  vec4 y0 = min(q.y * a, q.y * b) - w, y1 = max(q.y * a, q.y * b) + w;
+  vec2 z = vec2(-b, -a);
+  bvec3 r0 = clConeMeetsRow(x0.xyz, x1.yzw, vec2(y0.x, y1.y), z, cone, apex, axis);
+  bvec3 r1 = clConeMeetsRow(x0.xyz, x1.yzw, vec2(y0.y, y1.z), z, cone, apex, axis);
+  bvec3 r2 = clConeMeetsRow(x0.xyz, x1.yzw, vec2(y0.z, y1.w), z, cone, apex, axis);
+  uvec3 c = uvec3(r0) | uvec3(r1) << 3u | uvec3(r2) << 6u;
+  return m & ((c.x | c.y << 1u | c.z << 2u));
 }

@@ -5,7 +5,7 @@
 // shader's fallback walks, so no light is dropped here either.
 
 import { TILE_PARTS, convertRecords, depthSteps, writeRecordEntry } from '../passes/layout.js';
-import { lightBounds, sphereDepthsInTile, sphereMeetsCone, spherePartMask, tileCone } from './reference/bounds.js';
+import { lightBounds, sphereDepthsInTile, sphereMeetsCone, lightPartMask, tileCone } from './reference/bounds.js';
 import { referenceCull } from './reference/culler.js';
 import { clusterCoords, clusterSlices, plainTile, tileSlopes } from './reference/grid.js';
 
@@ -28,7 +28,7 @@ export function cpuRecords(g, layout, lights, capacity) {
       // with the GPU's margins: the radius inflated as lightBounds.vert does, the depths as clSphereDepthsInCluster
       const l = lights[list[k]], inflated = { ...l, r: l.r * (1 + 2 ** -10) + Math.hypot(l.cx, l.cy, l.cz) * 2 ** -18 };
       const [a, b] = sphereDepthsInTile(slopes, l.cx, l.cy, l.cz, inflated.r);
-      writeRecordEntry(records, o, k, list[k], spherePartMask(g, tx, ty, TILE_PARTS, d0 * (1 - 2 ** -16), d1 * (1 + 2 ** -16), inflated), depthSteps(a, b, f32[o + 1], d1));
+      writeRecordEntry(records, o, k, list[k], lightPartMask(g, tx, ty, TILE_PARTS, d0 * (1 - 2 ** -16), d1 * (1 + 2 ** -16), inflated), depthSteps(a, b, f32[o + 1], d1));
     }
     if (list.length > capacity) overflowed++;
   });

@@ -3,7 +3,7 @@ import { afterAll, describe, expect, test } from 'vitest';
 import { createClusteredLighting } from '../src/index.js';
 import { compareLists, makeGrid, referenceCull, viewLights } from '../src/reference/index.js';
 import { clusterCoords, clusterSlices, plainTile } from '../src/reference/grid.js';
-import { spherePartMask } from '../src/reference/bounds.js';
+import { lightPartMask } from '../src/reference/bounds.js';
 import { TILE_PARTS } from '../passes/layout.js';
 import { camera, makeContext } from './helpers/gpu.js';
 import { randomScene } from './helpers/scenes.js';
@@ -22,8 +22,8 @@ function wrongParts(g, vl, got, ref) {
   got.lists.forEach((list, c) => {
     const [tx, ty, j] = clusterCoords(g, c), { d0, d1 } = clusterSlices(g, tile, j);
     list.forEach((i, k) => {
-      const exact = spherePartMask(g, tx, ty, TILE_PARTS, d0, d1, vl[i], 0);
-      const loose = ref.lists[c].includes(i) ? spherePartMask(g, tx, ty, TILE_PARTS, d0 * (1 - 2 ** -12), d1 * (1 + 2 ** -12), vl[i], 2 ** -8) : (1 << (TILE_PARTS * TILE_PARTS)) - 1;
+      const exact = lightPartMask(g, tx, ty, TILE_PARTS, d0, d1, vl[i], 0);
+      const loose = ref.lists[c].includes(i) ? lightPartMask(g, tx, ty, TILE_PARTS, d0 * (1 - 2 ** -12), d1 * (1 + 2 ** -12), vl[i], 2 ** -8) : (1 << (TILE_PARTS * TILE_PARTS)) - 1;
       const m = got.parts[c][k];
       if (((exact & ~m) || (m & ~loose)) && wrong.length < 5) wrong.push(`cluster ${c} light ${i}: mask ${m.toString(2)}, exact ${exact.toString(2)}, loose ${loose.toString(2)}`);
     });

@@ -168,8 +168,15 @@ export function lightMeetsCluster(g, tx, ty, d0, d1, l) {
   const ey = Math.max(y0 - l.cy, 0, l.cy - y1);
   const ez = Math.max(z0 - l.cz, 0, l.cz - z1);
   if (ex * ex + ey * ey + ez * ez > l.r * l.r) return false;
-  if (!l.spot) return true;
-  // Cone against the sphere around the clipped box.
+  return !l.spot || coneMeetsBox(l, x0, x1, y0, y1, z0, z1);
+}
+
+/**
+ * The spot part of test 4: the light's cone against the sphere around the box
+ * [x0, x1] x [y0, y1] x [z0, z1] (glsl/tests.glsl clConeMeetsBox).
+ * @param {ViewLight} l @param {number} x0 @param {number} x1 @param {number} y0 @param {number} y1 @param {number} z0 @param {number} z1
+ */
+function coneMeetsBox(l, x0, x1, y0, y1, z0, z1) {
   const mx = (x0 + x1) / 2 - l.ax, my = (y0 + y1) / 2 - l.ay, mz = (z0 + z1) / 2 - l.az;
   const rho = Math.hypot(x1 - x0, y1 - y0, z1 - z0) / 2;
   const v1 = mx * l.dx + my * l.dy + mz * l.dz;
@@ -180,23 +187,32 @@ export function lightMeetsCluster(g, tx, ty, d0, d1, l) {
 
 /**
  * The parts of tile (tx, ty) (bit column + parts * row, grid.js tileParts) whose boxes between
- * view depths d0 and d1 the light's sphere meets: test 4 for each part. `widen` grows the radius
- * by that fraction of (r + |c|): the GPU's 2^-14 (glsl/tests.glsl clSpherePartMask follows this
- * line by line) lets a fragment's float32 projection land a rounding error across a cut; 0 gives
- * the exact parts.
+ * view depths d0 and d1 the light meets: test 4 for each part, its sphere and, for a spot, its
+ * cone. `widen` grows the radius, and each part's box in x and y, by that fraction of (r + |c|):
+ * the GPU's 2^-14 (glsl/tests.glsl clSpherePartMask and clConePartMask follow this line by line)
+ * lets a fragment's float32 projection land a rounding error across a cut; 0 gives the exact parts.
  * @param {import('./grid.js').Grid} g @param {number} tx @param {number} ty @param {number} parts
  * @param {number} d0 @param {number} d1 @param {ViewLight} l @param {number} [widen]
  */
-export function spherePartMask(g, tx, ty, parts, d0, d1, l, widen = 2 ** -14) {
+export function lightPartMask(g, tx, ty, parts, d0, d1, l, widen = 2 ** -14) {
   const dc = -l.cz, a = Math.max(d0, dc - l.r), b = Math.min(d1, dc + l.r);
   if (a > b) return 0;
   const cuts = tileParts(g, tx, ty, parts);
-  const r = l.r + (l.r + Math.hypot(l.cx, l.cy, l.cz)) * widen;
+  const w = (l.r + Math.hypot(l.cx, l.cy, l.cz)) * widen, r = l.r + w;
   const ez = Math.max(0, -b - l.cz, l.cz + a);
   /** @param {number[]} s @param {number} c */
   const gaps = (s, c) => s.slice(0, parts).map((s0, k) => Math.max(0, Math.min(s0 * a, s0 * b) - c, c - Math.max(s[k + 1] * a, s[k + 1] * b)));
   const ex = gaps(cuts.x, l.cx), ey = gaps(cuts.y, l.cy);
+  /** a part's box edges at the cuts, grown by w: [low of the part starting there, high of the one ending there] */
+  const edges = (/** @type {number[]} */ s) => s.map((c) => [Math.min(c * a, c * b) - w, Math.max(c * a, c * b) + w]);
+  const bx = edges(cuts.x), by = edges(cuts.y);
   let m = 0;
-  for (let y = 0; y < parts; y++) for (let x = 0; x < parts; x++) if (ex[x] * ex[x] + ey[y] * ey[y] <= r * r - ez * ez) m |= 1 << (x + parts * y);
+  for (let y = 0; y < parts; y++) {
+    for (let x = 0; x < parts; x++) {
+      if (ex[x] * ex[x] + ey[y] * ey[y] > r * r - ez * ez) continue;
+      if (l.spot && !coneMeetsBox(l, bx[x][0], bx[x + 1][1], by[y][0], by[y + 1][1], -b, -a)) continue;
+      m |= 1 << (x + parts * y);
+    }
+  }
   return m;
 }
