@@ -5,7 +5,7 @@
 // shader's fallback walks, so no light is dropped here either.
 
 import { TILE_PARTS, convertRecords, depthSteps, writeRecordEntry } from '../passes/layout.js';
-import { lightBounds, sphereDepthsInTile, sphereMeetsCone, lightPartMask, tileCone } from './reference/bounds.js';
+import { lightBounds, lightPartMask, sphereDepthsInTile, sphereMeetsCone, tileCone } from './reference/bounds.js';
 import { referenceCull } from './reference/culler.js';
 import { clusterCoords, clusterSlices, plainTile, tileSlopes } from './reference/grid.js';
 
