@@ -114,10 +114,11 @@ void main() {
     int i = int(rec[u >> 2][u & 3]);
     vec4 sph = clBoundsTexel(i, CL_BOUNDS_SPHERE);
     vec2 d = clSphereDepthsInTile(slopes, sph), ab = clSphereDepthsInCluster(cs.zw, sph);
-    uint pm = clSpherePartMask(parts, sph, ab);
+    ClPartBoxes boxes = clPartBoxes(parts, ab);
+    uint pm = clSpherePartMask(boxes, sph, ab);
 #if CL_SPOTS
     vec4 sl = clBoundsTexel(i, CL_BOUNDS_SLICES);
-    if (clIsSpot(sl.z)) pm = clConePartMask(pm, parts, ab, clCutMargin(sph), sl.zw, clBoundsTexel(i, CL_BOUNDS_APEX), clBoundsTexel(i, CL_BOUNDS_AXIS).xyz);
+    if (clIsSpot(sl.z)) pm = clConePartMask(pm, boxes, ab, clCutMargin(sph), sl.zw, clBoundsTexel(i, CL_BOUNDS_APEX), clBoundsTexel(i, CL_BOUNDS_AXIS).xyz);
 #endif
     rec[u >> 2][u & 3] = clEntry(i, pm, clDepthSteps(d.x, d.y, cs.z, cs.w));
   }

@@ -69,7 +69,7 @@ vec2 clSphereDepthsInTile(vec4 slopes, vec4 sph) {
 // grid.glsl clPartOfPixel; the edges are the tile's, slopes = clTileSlopes): column k spans
 // x[k] .. x[k + 1].
 #if CL_TILE_PARTS != 3
-#error clTileParts and clSpherePartMask cut a tile into 3 x 3 parts (four cuts a side, one vec4)
+#error clTileParts and clPartBoxes cut a tile into 3 x 3 parts (four cuts a side, one vec4)
 #endif
 struct ClParts { vec4 x; vec4 y; };
 
@@ -79,17 +79,24 @@ ClParts clTileParts(ivec2 t, vec4 slopes) {
   return ClParts(vec4(slopes.x, clSlopeX(p1.x), clSlopeX(p2.x), slopes.y), vec4(slopes.z, clSlopeY(p1.y), clSlopeY(p2.y), slopes.w));
 }
 
-// The parts of a tile (bit x + 3 y) whose boxes between view depths ab (clSphereDepthsInCluster)
-// sphere sph meets (src/reference/bounds.js lightPartMask): test 4 for each part, with the
-// radius widened by clCutMargin, since a fragment's float32 projection may put it a rounding
-// error across a cut.
-uint clSpherePartMask(ClParts q, vec4 sph, vec2 ab) {
-  float a = ab.x, b = ab.y;
+// The boxes of a tile's parts between view depths ab (clSphereDepthsInCluster): column k spans
+// x0[k] .. x1[k] in view x, row k y0[k] .. y1[k] in view y, all of them -ab.y .. -ab.x in z.
+// Computed once for a light's sphere and cone masks.
+struct ClPartBoxes { vec3 x0; vec3 x1; vec3 y0; vec3 y1; };
+
+ClPartBoxes clPartBoxes(ClParts q, vec2 ab) {
+  vec4 xa = q.x * ab.x, xb = q.x * ab.y, ya = q.y * ab.x, yb = q.y * ab.y;
+  return ClPartBoxes(min(xa.xyz, xb.xyz), max(xa.yzw, xb.yzw), min(ya.xyz, yb.xyz), max(ya.yzw, yb.yzw));
+}
+
+// The parts of a tile (bit x + 3 y) whose boxes p between view depths ab sphere sph meets
+// (src/reference/bounds.js lightPartMask): test 4 for each part, with the radius widened by
+// clCutMargin, since a fragment's float32 projection may put it a rounding error across a cut.
+uint clSpherePartMask(ClPartBoxes p, vec4 sph, vec2 ab) {
   float r = sph.w + clCutMargin(sph);
-  float ez = max(0.0, max(-b - sph.z, sph.z + a));
-  vec4 xa = q.x * a, xb = q.x * b, ya = q.y * a, yb = q.y * b;
-  vec3 gx = max(vec3(0.0), max(min(xa.xyz, xb.xyz) - sph.x, sph.x - max(xa.yzw, xb.yzw)));
-  vec3 gy = max(vec3(0.0), max(min(ya.xyz, yb.xyz) - sph.y, sph.y - max(ya.yzw, yb.yzw)));
+  float ez = max(0.0, max(-ab.y - sph.z, sph.z + ab.x));
+  vec3 gx = max(vec3(0.0), max(p.x0 - sph.x, sph.x - p.x1));
+  vec3 gy = max(vec3(0.0), max(p.y0 - sph.y, sph.y - p.y1));
   vec3 room = vec3(r * r - ez * ez) - gx * gx; // what each column leaves for the row's distance
   gy *= gy;
   uint m = 0u;
@@ -110,7 +117,7 @@ bool clConeMeetsBox(vec3 lo, vec3 hi, vec2 cone, vec4 apex, vec3 axis) {
   return !(closest > rho || v1 > rho + range || v1 < -rho);
 }
 
-// A spot's parts: those of mask m (clSpherePartMask) whose boxes between depths ab its cone meets
+// A spot's parts: those of mask m (clSpherePartMask) whose boxes p between depths ab its cone meets
 // too (clConeMeetsBox for each part's box, grown by margin w = clCutMargin in x and y, as the
 // sphere's radius is). Spots are 40 % of the random box scenes' lights, and the sphere around a
 // wide cone covers parts the cone never lights. clConeMeetsBox is written out here for the three
@@ -126,14 +133,12 @@ bvec3 clConeMeetsRow(vec3 x0, vec3 x1, vec2 y, vec2 z, vec2 cone, vec4 apex, vec
   return not(bvec3(uvec3(greaterThan(closest, rho)) | uvec3(greaterThan(v1, rho + range)) | uvec3(lessThan(v1, -rho))));
 }
 
-uint clConePartMask(uint m, ClParts q, vec2 ab, float w, vec2 cone, vec4 apex, vec3 axis) {
-  float a = ab.x, b = ab.y;
-  vec4 x0 = min(q.x * a, q.x * b) - w, x1 = max(q.x * a, q.x * b) + w;
-  vec4 y0 = min(q.y * a, q.y * b) - w, y1 = max(q.y * a, q.y * b) + w;
-  vec2 z = vec2(-b, -a);
-  bvec3 r0 = clConeMeetsRow(x0.xyz, x1.yzw, vec2(y0.x, y1.y), z, cone, apex, axis);
-  bvec3 r1 = clConeMeetsRow(x0.xyz, x1.yzw, vec2(y0.y, y1.z), z, cone, apex, axis);
-  bvec3 r2 = clConeMeetsRow(x0.xyz, x1.yzw, vec2(y0.z, y1.w), z, cone, apex, axis);
+uint clConePartMask(uint m, ClPartBoxes p, vec2 ab, float w, vec2 cone, vec4 apex, vec3 axis) {
+  vec3 x0 = p.x0 - w, x1 = p.x1 + w, y0 = p.y0 - w, y1 = p.y1 + w;
+  vec2 z = vec2(-ab.y, -ab.x);
+  bvec3 r0 = clConeMeetsRow(x0, x1, vec2(y0.x, y1.x), z, cone, apex, axis);
+  bvec3 r1 = clConeMeetsRow(x0, x1, vec2(y0.y, y1.y), z, cone, apex, axis);
+  bvec3 r2 = clConeMeetsRow(x0, x1, vec2(y0.z, y1.z), z, cone, apex, axis);
   uvec3 c = uvec3(r0) | uvec3(r1) << 3u | uvec3(r2) << 6u;
   return m & ((c.x | c.y << 1u | c.z << 2u));
 }

@@ -200,17 +200,18 @@ export function lightPartMask(g, tx, ty, parts, d0, d1, l, widen = 2 ** -14) {
   const cuts = tileParts(g, tx, ty, parts);
   const w = (l.r + Math.hypot(l.cx, l.cy, l.cz)) * widen, r = l.r + w;
   const ez = Math.max(0, -b - l.cz, l.cz + a);
-  /** @param {number[]} s @param {number} c */
-  const gaps = (s, c) => s.slice(0, parts).map((s0, k) => Math.max(0, Math.min(s0 * a, s0 * b) - c, c - Math.max(s[k + 1] * a, s[k + 1] * b)));
-  const ex = gaps(cuts.x, l.cx), ey = gaps(cuts.y, l.cy);
-  /** a part's box edges at the cuts, grown by w: [low of the part starting there, high of the one ending there] */
-  const edges = (/** @type {number[]} */ s) => s.map((c) => [Math.min(c * a, c * b) - w, Math.max(c * a, c * b) + w]);
-  const bx = edges(cuts.x), by = edges(cuts.y);
+  /** each part's [low, high] between depths a and b, from the cuts s (glsl/tests.glsl clPartBoxes) @param {number[]} s */
+  const spans = (s) => s.slice(0, parts).map((s0, k) => [Math.min(s0 * a, s0 * b), Math.max(s[k + 1] * a, s[k + 1] * b)]);
+  const bx = spans(cuts.x), by = spans(cuts.y);
+  /** @param {number[][]} sp @param {number} c */
+  const gaps = (sp, c) => sp.map(([lo, hi]) => Math.max(0, lo - c, c - hi));
+  const ex = gaps(bx, l.cx), ey = gaps(by, l.cy);
   let m = 0;
   for (let y = 0; y < parts; y++) {
     for (let x = 0; x < parts; x++) {
       if (ex[x] * ex[x] + ey[y] * ey[y] > r * r - ez * ez) continue;
-      if (l.spot && !coneMeetsBox(l, bx[x][0], bx[x + 1][1], by[y][0], by[y + 1][1], -b, -a)) continue;
+      // the cone against the part's box grown by w in x and y
+      if (l.spot && !coneMeetsBox(l, bx[x][0] - w, bx[x][1] + w, by[y][0] - w, by[y][1] + w, -b, -a)) continue;
       m |= 1 << (x + parts * y);
     }
   }
