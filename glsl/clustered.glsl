@@ -17,6 +17,9 @@
 // in front of the depths its tile's lists serve (a surface the depth did not see, in front of
 // the opaque one). A fragment behind them, in a tile whose every pixel shows geometry, is hidden
 // by the opaque surface at its pixel: it takes the tile's last list (tiles.glsl clClusterSlot).
+// Where update()'s depth may be read while shading (its skipHidden: depthPrepass()'s depth
+// without MSAA), a fragment beyond the depth of its own pixel is hidden too: it gets no light
+// and walks nothing (tiles.glsl clHidden; the image is the same, since it is never seen).
 #include "common"
 #include "grid"
 #include "lights"
@@ -48,8 +51,8 @@ struct ClCursor {
 // view depth and its part (column, row) of the tile (grid.glsl clPartOfPixel). The tile is that of
 // the point's own projection, not of the pixel: one point then decides tile and slice, even where
 // interpolation drifts from the pixel centre (huge clipped triangles on very large viewports).
-// Normally the two agree to a fraction of a pixel.
-struct ClCell { ivec2 tile; int fine; int slot; float depth; uvec2 sub; };
+// Normally the two agree to a fraction of a pixel. hidden: behind the depth of its pixel (clHidden).
+struct ClCell { ivec2 tile; int fine; int slot; float depth; uvec2 sub; bool hidden; };
 
 ClCell clCellOf(vec2 fragCoord, vec3 position) {
   vec3 v = (clView * vec4(position, 1.0)).xyz;
@@ -60,7 +63,7 @@ ClCell clCellOf(vec2 fragCoord, vec3 position) {
   int f = clFineSliceOfDepth(d);
   // A point at or behind the eye (float rounding at the near plane) lies in no part's box (they
   // lie in front of it, records.glsl): it walks the masks.
-  return ClCell(t, f, d > 0.0 ? clClusterSlot(clTileOf(t), d, f) : -1, d, clPartOfPixel(t, p));
+  return ClCell(t, f, d > 0.0 ? clClusterSlot(clTileOf(t), d, f) : -1, d, clPartOfPixel(t, p), d > 0.0 && clHidden(fragCoord, d));
 }
 
 // The fragment's depth step in a record whose first texel is h.
@@ -75,8 +78,8 @@ ClCursor clBegin(vec2 fragCoord, vec3 position) {
   c.record = clRecordTexel(c.tile.x + clGrid.x * c.tile.y, max(c.slice, 0));
   uvec4 h = texelFetch(clRecords, ivec3(c.record, 0), 0);
   c.place = clPlaceBits(cell.sub, clStepIn(h, cell.depth));
-  c.count = clCounts.x == 0 || c.slice < 0 ? 0 : int(h.x);
-  c.overflow = clCounts.x > 0 && (c.slice < 0 || c.count > clCapacity());
+  c.count = clCounts.x == 0 || c.slice < 0 || cell.hidden ? 0 : int(h.x);
+  c.overflow = clCounts.x > 0 && !cell.hidden && (c.slice < 0 || c.count > clCapacity());
   c.k = 0;
   c.light = -1;
   c.group = -1;
@@ -163,6 +166,7 @@ vec3 clShadeLightIndex(ClSurface s, int i) { return clShadeIndexAt(clPrepare(s),
 vec3 clShade(ClSurface s) {
   if (clCounts.x == 0) return vec3(0.0); // no lights: one branch, nothing fetched
   ClCell cell = clCellOf(gl_FragCoord.xy, s.position);
+  if (cell.hidden) return vec3(0.0); // never seen: no light, nothing walked
   ivec2 rec = clRecordTexel(cell.tile.x + clGrid.x * cell.tile.y, max(cell.slot, 0));
   uvec4 t = texelFetch(clRecords, ivec3(rec, 0), 0);
   int count = cell.slot < 0 ? clCapacity() + 1 : int(t.x);

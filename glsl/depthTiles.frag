@@ -11,21 +11,11 @@
 #include "grid"
 #include "tiles"
 
-uniform highp sampler2D clDepth;  // the application's depth (red channel)
-uniform vec4 clDepthParams;       // cleared depth value, 1 = depth is z_ndc (clip control [0,1]), half a step of its precision, 0
+// clDepth (the application's depth, red channel) and clDepthParams: tiles.glsl
 uniform int clDepthValid;         // 0: no depth this frame, every depth is possible
 
 layout(location = 0) out uvec4 clTileOut;
 
-
-// View depth of a depth-buffer value: z_ndc = (P22 z + P23) / -z  =>  d = P23 / (z_ndc + P22),
-// with P22, P23 of the projection in clProjZ.xy (grid.glsl). Values that map behind the eye or
-// to infinity count as infinitely far.
-float clViewDepthOf(float depth) {
-  float z = clDepthParams.y > 0.5 ? depth : 2.0 * depth - 1.0;
-  float d = clProjZ.y / (z + clProjZ.x);
-  return d > 0.0 && d < 3.0e38 ? d : 3.0e38;
-}
 
 uvec4 clEncodeTile(float lo, float hi, bool covered) {
   if (!(lo <= hi)) return uvec4(floatBitsToUint(3.0e38), floatBitsToUint(0.0), 0u, 0u);
@@ -48,9 +38,9 @@ void main() {
       float z = texelFetch(clDepth, ivec2(x, y), 0).r;
       if (z == clDepthParams.x) { empty = true; continue; }
       // half a step of the depth buffer each way keeps the reduction conservative
-      float a = clViewDepthOf(clamp(z - clDepthParams.z, 0.0, 1.0)), b = clViewDepthOf(clamp(z + clDepthParams.z, 0.0, 1.0));
-      lo = min(lo, min(a, b));
-      hi = max(hi, max(a, b));
+      vec2 ab = clViewDepthsOf(z);
+      lo = min(lo, ab.x);
+      hi = max(hi, ab.y);
     }
   }
   // A shaded point's depth comes from its float32 position, which is off by a few ulps of its

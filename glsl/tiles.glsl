@@ -8,7 +8,31 @@ struct ClTile { float lo; float hi; int s0; int s1; int m; int n; bool covered; 
 
 #if CL_DEPTH_CULLING
 uniform highp usampler2D clTiles;
+// The scene's depth: the application's depth texture in the depthBounds pass; in the forward
+// chunk the same texture where update() was told it may be read while shading (the depth's
+// skipHidden, clHidden below), else a 1x1 placeholder (sampling a texture attached to the
+// framebuffer being drawn is a feedback loop, an error in WebGL).
+uniform highp sampler2D clDepth;
 #endif
+// The depth of this frame (src/frame.js): the value it was cleared to, 1 if it holds z_ndc
+// (clip control [0, 1]), half a step of its precision (at least 2^-21: 8 float32 ulps at 1),
+// and 1 if the forward chunk may skip the fragments it hides (clHidden).
+uniform vec4 clDepthParams;
+
+// View depth of a depth-buffer value: z_ndc = (P22 z + P23) / -z  =>  d = P23 / (z_ndc + P22),
+// with P22, P23 of the projection in clProjZ.xy (grid.glsl). Values that map behind the eye or
+// to infinity count as infinitely far.
+float clViewDepthOf(float depth) {
+  float z = clDepthParams.y > 0.5 ? depth : 2.0 * depth - 1.0;
+  float d = clProjZ.y / (z + clProjZ.x);
+  return d > 0.0 && d < 3.0e38 ? d : 3.0e38;
+}
+
+// The view depths [a, b] a depth-buffer value stands for: half a step of its precision each way.
+vec2 clViewDepthsOf(float z) {
+  float a = clViewDepthOf(clamp(z - clDepthParams.z, 0.0, 1.0)), b = clViewDepthOf(clamp(z + clDepthParams.z, 0.0, 1.0));
+  return vec2(min(a, b), max(a, b));
+}
 
 // lo = 0: every fragment in front of the far plane finds its cluster (near-plane rounding included).
 ClTile clPlainTile() { return ClTile(0.0, 3.0e38, 0, clFineSlices() - 1, CL_REFINE_BITS, clGrid.z, false); }
@@ -36,6 +60,11 @@ vec4 clClusterSlices(ClTile ti, int j) {
   return vec4(float(f0), float(f1), d0, d1);
 }
 
+// Is view depth d beyond depth hi (a surface's), with a slack of 2^-12 of the depth and of the
+// view's distance from the origin? Float32 positions far from the origin rebuild depths metres
+// off (at 1e6 without setOrigin, visible fragments landed beyond the depth they show).
+bool clBeyond(float d, float hi) { return d > hi + (hi + length(clView[3].xyz)) * 0.000244140625; }
+
 // The cluster of a tile that serves view depth d in fine slice f, or -1: d lies in front of the
 // tile's lists (a surface the depth did not see, e.g. a transparent one in front of the opaque
 // one), which the forward shader then shades by walking the masks instead (exact).
@@ -47,11 +76,26 @@ vec4 clClusterSlices(ClTile ti, int j) {
 // fragments, 7-18 % of them beyond hi) take the tile's last list, not the mask walk, which made
 // the forward pass 1.3-1.5x slower in SwiftShader. The contract: the depth must come from
 // opaque geometry that the shading pass draws too (docs/guide.md).
-// Just beyond hi, within a slack of 2^-12 of the depth and of the view's distance from the
-// origin (float32 positions far from the origin rebuild depths metres off: at 1e6 without
-// setOrigin, visible fragments landed beyond hi), a fragment still walks the masks.
+// Just beyond hi, within the slack of clBeyond, a fragment still walks the masks.
 int clClusterSlot(ClTile ti, float d, int f) {
   if (ti.n == 0 || !(d >= ti.lo)) return -1;
-  if (d > ti.hi) return ti.covered && d > ti.hi + (ti.hi + length(clView[3].xyz)) * 0.000244140625 ? ti.n - 1 : -1;
+  if (d > ti.hi) return ti.covered && clBeyond(d, ti.hi) ? ti.n - 1 : -1;
   return (f >> ti.m) - (ti.s0 >> ti.m);
+}
+
+// Is a fragment at view depth d, shaded at pixel fragCoord, hidden by the opaque surface the
+// depth shows at that pixel? It lies beyond that surface's depths (clBeyond), so the
+// application's pass, which draws that surface with depth testing, never shows it: it is drawn
+// over, or fails the depth test. The forward chunk then shades it with no light at all (the
+// plaza's overdraw: 38 % of its fragments; the forward pass 1.4-1.7x faster where lists are
+// long). Only where update() said the depth may be read while shading (clDepthParams.w); never
+// at a pixel without geometry.
+bool clHidden(vec2 fragCoord, float d) {
+#if CL_DEPTH_CULLING
+  if (clDepthParams.w == 0.0) return false;
+  float z = texelFetch(clDepth, ivec2(min(fragCoord, clScreen.xy - 0.5)), 0).r;
+  return z != clDepthParams.x && clBeyond(d, clViewDepthsOf(z).y);
+#else
+  return false;
+#endif
 }

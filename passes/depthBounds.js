@@ -4,13 +4,13 @@
 // Disabled, it keeps a 1x1 placeholder (the programs then read the plain tile from constants).
 
 import { buildProgram } from '../gl/program.js';
-import { bindTextures } from '../gl/textures.js';
+import { bindTextures, storageTexture } from '../gl/textures.js';
 import { frameLocations } from './frame.js';
 import { passShell } from './fullscreen.js';
 
 /**
  * The depth input of one frame, checked by src/frame.js.
- * @typedef {{texture: WebGLTexture, clearDepth: number, zeroToOne: boolean, bits: number}} DepthInput
+ * @typedef {{texture: WebGLTexture, clearDepth: number, zeroToOne: boolean, bits: number, skipHidden: boolean}} DepthInput
  */
 
 /**
@@ -20,16 +20,24 @@ import { passShell } from './fullscreen.js';
 export function createDepthBoundsPass(gl, ctx) {
   const { tracker } = ctx;
   const program = ctx.enabled ? buildProgram(gl, tracker, { pass: 'depthBounds', vert: 'fullscreen.vert', frag: 'depthTiles.frag', sources: ctx.sources, defines: ctx.defines }) : null;
-  const locs = program ? frameLocations(gl, program, ['clDepth', 'clDepthParams', 'clDepthValid']) : {};
+  const locs = program ? frameLocations(gl, program, ['clDepth', 'clDepthValid']) : {};
   const shell = passShell(gl, tracker), { targets } = shell;
   // Without a depth the tiles are plain; once written so, frames without a depth skip the pass.
   let plain = false;
+  // What the forward chunk's clDepth samples where it may not read the depth (glsl/tiles.glsl).
+  const placeholder = ctx.enabled ? storageTexture(gl, tracker, gl.R8, 1, 1) : null;
 
   return {
     /** what each tile's lists serve (glsl/tiles.glsl) */
     get tiles() { return targets.list[0].tex; },
     /** its framebuffer, for debug readback (null when disabled) */
     get framebuffer() { return targets.list[0].fb; },
+    /**
+     * The texture the forward chunk reads as the depth of this frame (clHidden): the depth itself
+     * where the frame's depth says it may be read while shading, else a 1x1 placeholder.
+     * @param {DepthInput | null} depth
+     */
+    shadedDepth(depth) { return depth && depth.skipHidden ? depth.texture : placeholder; },
     /** @param {import('./layout.js').Layout} layout */
     resize(layout) {
       targets.release();
@@ -45,10 +53,7 @@ export function createDepthBoundsPass(gl, ctx) {
       plain = !depth;
       shell.draw(0, program, locs, u, () => {
         gl.uniform1i(locs.clDepthValid, depth ? 1 : 0);
-        bindTextures(gl, [[locs.clDepth, depth ? depth.texture : null]]);
-        // Half a step of the depth buffer each way, and at least 8 float32 ulps at 1: a fragment's
-        // depth rebuilt from its position differs from the rasterized one by a few ulps.
-        gl.uniform4f(locs.clDepthParams, depth ? depth.clearDepth : 1, depth && depth.zeroToOne ? 1 : 0, Math.max(2 ** -((depth ? depth.bits : 16) + 1), 2 ** -21), 0);
+        bindTextures(gl, [[locs.clDepth, depth ? depth.texture : null]]); // clDepthParams: a frame uniform (src/frame.js)
       });
       gl.bindTexture(gl.TEXTURE_2D, null);
       shell.end();

@@ -78,6 +78,7 @@ export function createPipeline(gl, tracker, o) {
   let frames = 0;
   const timers = o.gpuTimers === 'finish' ? createFinishTimers(gl, tracker) : createPassTimers(gl, tracker, o.gpuTimers);
   /** @type {import('./layout.js').Layout | null} */ let layout = null;
+  /** @type {import('./depthBounds.js').DepthInput | null} */ let depth = null; // the last frame's
 
   /** checkErrors mode: name the pass that raised a GL error. @param {string} pass */
   function after(pass) {
@@ -115,6 +116,8 @@ export function createPipeline(gl, tracker, o) {
     get tileOcc() { return occupancy.tileOcc; },
     get sliceOcc() { return occupancy.sliceOcc; },
     get tiles() { return depthPass.tiles; },
+    /** the depth the forward chunk may read (glsl/tiles.glsl clHidden), or a placeholder */
+    get sceneDepth() { return depthPass.shadedDepth(depth); },
     get tilesFramebuffer() { return depthPass.framebuffer; },
     get layout() { return layout; },
     /** Record statistics of a recent frame (passes/stats.js), or null. */
@@ -134,6 +137,7 @@ export function createPipeline(gl, tracker, o) {
      */
     run(frame, lights) {
       const u = frame.uniforms;
+      depth = frame.depth;
       timers.begin();
       step('upload', () => lights.upload());
       if (o.depthCulling !== 'off') step('depthBounds', () => depthPass.run(u, frame.depth));
@@ -157,6 +161,7 @@ export function createPipeline(gl, tracker, o) {
      */
     runCpu(frame, made) {
       const l = /** @type {import('./layout.js').Layout} */ (layout);
+      depth = frame.depth; // the lists ignore it; the forward chunk's clHidden still reads it
       timers.begin();
       // The CPU knows no depths: the slicing texture gets the uniform slicing the records use.
       if (o.depthCulling !== 'off') step('depthBounds', () => depthPass.run(frame.uniforms, null));

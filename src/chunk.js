@@ -9,19 +9,21 @@ import { applyFrame, frameLocations } from '../passes/frame.js';
 /**
  * The chunk's sampler uniforms, in the order bindUniforms() assigns units, and which texture
  * each one samples: the light source's, or the pipeline's (passes/pipeline.js getters).
- * clTiles exists only with depth-aware culling.
+ * clTiles and clDepth exist only with depth-aware culling.
  */
 const TEXTURES = Object.freeze({
   clLights: 'lights', clRecords: 'records', clTileMask: 'tileMask', clSliceMask: 'sliceMask',
-  clTileOcc: 'tileOcc', clSliceOcc: 'sliceOcc', clTiles: 'tiles',
+  clTileOcc: 'tileOcc', clSliceOcc: 'sliceOcc', clTiles: 'tiles', clDepth: 'sceneDepth',
 });
+/** The samplers that exist only with depth-aware culling. */
+const DEPTH_TEXTURES = new Set(['clTiles', 'clDepth']);
 /** The one array texture among them (glsl/records.glsl); the others are 2D. */
 const ARRAY_TEXTURES = new Set(['clRecords']);
 
 /**
- * The chunk's textures of one frame, by sampler name (clTiles only with depth culling).
+ * The chunk's textures of one frame, by sampler name (clTiles and clDepth only with depth culling).
  * @typedef {{clLights: WebGLTexture, clRecords: WebGLTexture, clTileMask: WebGLTexture, clSliceMask: WebGLTexture,
- *            clTileOcc: WebGLTexture, clSliceOcc: WebGLTexture, clTiles?: WebGLTexture}} ChunkTextures
+ *            clTileOcc: WebGLTexture, clSliceOcc: WebGLTexture, clTiles?: WebGLTexture, clDepth?: WebGLTexture}} ChunkTextures
  */
 
 /**
@@ -30,7 +32,7 @@ const ARRAY_TEXTURES = new Set(['clRecords']);
  * @returns {string[]}
  */
 export function chunkTextures(depthCulling) {
-  return Object.keys(TEXTURES).filter((n) => depthCulling || n !== 'clTiles');
+  return Object.keys(TEXTURES).filter((n) => depthCulling || !DEPTH_TEXTURES.has(n));
 }
 
 /**

@@ -297,15 +297,22 @@ export function createClusteredLighting(gl, options) {
      * clears it, turns on depth testing with colour writes off, calls draw(gl) for you to draw
      * your opaque geometry (a depth-only program is cheapest), restores your state, and returns
      * what update() takes as camera.depth. reversed: clear to 0 and keep the nearer GREATER depth.
+     * skipHidden: the forward chunk gives a fragment behind this depth at its pixel no light (it is
+     * never seen; walking its list was the overdraw's cost). Default: true unless the canvas is
+     * antialiased; set false when you shade into a multisampled framebuffer (an edge sample behind
+     * the depth of its pixel centre can be visible there).
      * While the context is lost it draws nothing and returns null (update() then does nothing either).
-     * @param {(gl: WebGL2RenderingContext) => void} draw @param {{reversed?: boolean}} [opt]
+     * @param {(gl: WebGL2RenderingContext) => void} draw @param {{reversed?: boolean, skipHidden?: boolean}} [opt]
      * @returns {import('../passes/depthBounds.js').DepthInput | null}
      */
     depthPrepass(draw, opt) {
       alive();
       if (lost()) return null;
       if (!layout) throw new StateError('depthPrepass: call resize(width, height) first');
-      return prepass.run(size[0], size[1], draw, check.options('depthPrepass', opt, { reversed: false }).reversed);
+      const o = check.options('depthPrepass', opt, { reversed: false, skipHidden: !gl.getContextAttributes()?.antialias });
+      check.bool('depthPrepass reversed', o.reversed);
+      check.bool('depthPrepass skipHidden', o.skipHidden);
+      return { ...prepass.run(size[0], size[1], draw, o.reversed), skipHidden: o.skipHidden };
     },
 
     /** True while the WebGL context is lost: calls that reach the GPU do nothing then; see onRestored(). */

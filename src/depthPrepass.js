@@ -30,7 +30,7 @@ export function createDepthPrepass(gl, tracker) {
   return {
     /**
      * @param {number} w @param {number} h @param {(gl: WebGL2RenderingContext) => void} draw @param {boolean} reversed
-     * @returns {import('../passes/depthBounds.js').DepthInput}
+     * @returns {Omit<import('../passes/depthBounds.js').DepthInput, 'skipHidden'>}
      */
     run(w, h, draw, reversed) {
       const snap = saveState(gl);

@@ -15,9 +15,11 @@ import { makeGrid, nearFarFromProjection, projectionParams } from './reference/g
  * @property {ArrayLike<number>} projection perspective projection, column-major, clip w = -z_view
  * @property {number} [near]
  * @property {number} [far]
- * @property {{texture: WebGLTexture, clearDepth?: number, zeroToOne?: boolean, bits?: number} | null} [depth] the shaded
- *   viewport's depth (with depthCulling): its texture, the value it was cleared to, whether it holds z_ndc in [0, 1], and
- *   the bits its depth buffer holds (16 by default: the safe assumption; depthPrepass() says 24)
+ * @property {{texture: WebGLTexture, clearDepth?: number, zeroToOne?: boolean, bits?: number, skipHidden?: boolean} | null} [depth]
+ *   the shaded viewport's depth (with depthCulling): its texture, the value it was cleared to, whether it holds z_ndc in
+ *   [0, 1], the bits its depth buffer holds (16 by default: the safe assumption; depthPrepass() says 24), and whether the
+ *   forward chunk may read it while shading, to give fragments behind it no light (default false: your texture may be
+ *   attached to the framebuffer you shade into, a feedback loop; depthPrepass() says true without MSAA)
  */
 
 /**
@@ -45,11 +47,12 @@ export function checkCamera(camera, depthCulling) {
   }
   /** @type {any} */ let depth = null;
   if (c.depth !== undefined && c.depth !== null) {
-    depth = check.options('camera.depth', c.depth, { texture: undefined, clearDepth: 1, zeroToOne: false, bits: 16 });
+    depth = check.options('camera.depth', c.depth, { texture: undefined, clearDepth: 1, zeroToOne: false, bits: 16, skipHidden: false });
     if (!(depth.texture instanceof WebGLTexture)) throw new TypeError(`camera.depth.texture=${check.show(depth.texture)}, must be a WebGLTexture (depth of the shaded viewport)`);
     check.num('camera.depth.clearDepth', depth.clearDepth, 0, 1);
     check.bool('camera.depth.zeroToOne', depth.zeroToOne);
     check.int('camera.depth.bits', depth.bits, 8, 32);
+    check.bool('camera.depth.skipHidden', depth.skipHidden);
     if (depthCulling === 'off') throw new TypeError('camera.depth: this clustered lighting was created with depthCulling "off"; create it with "auto" (the default), "range" or "behind" to use the scene depth');
   }
   return { view, projection, near, far, depth };
@@ -60,9 +63,9 @@ export function checkCamera(camera, depthCulling) {
  * @param {import('../glsl/frameUniforms.js').FrameUniforms} u
  * @param {import('./reference/grid.js').Grid} g @param {import('../passes/layout.js').Layout} layout
  * @param {ArrayLike<number>} view world (relative to the origin) to view, column-major
- * @param {number} count
+ * @param {number} count @param {import('../passes/depthBounds.js').DepthInput | null} depth
  */
-function fillUniforms(u, g, layout, view, count) {
+function fillUniforms(u, g, layout, view, count, depth) {
   u.clGrid.set([g.tilesX, g.tilesY, g.slices, g.tileSize]);
   u.clScreen.set([g.width, g.height, g.near, g.far]);
   u.clSlicing.set([g.sliceNear, g.sliceScale, Math.log2(g.sliceNear), g.far]);
@@ -73,6 +76,9 @@ function fillUniforms(u, g, layout, view, count) {
   u.clCounts.set([count, words, Math.ceil(words / 32), g.lodPixels]);
   u.clMaskLayout.set([layout.tileMask.perRow, layout.sliceMask.perRow, layout.tileOcc.perRow, layout.sliceOcc.perRow]);
   u.clRecordLayout.set([layout.tilesPerRow, layout.tileColumns, layout.capacity, 0]);
+  // Half a step of the depth buffer, and at least 8 float32 ulps at 1: a fragment's depth rebuilt
+  // from its position differs from the rasterized one by a few ulps (glsl/tiles.glsl).
+  u.clDepthParams.set([depth ? depth.clearDepth : 1, depth && depth.zeroToOne ? 1 : 0, Math.max(2 ** -((depth ? depth.bits : 16) + 1), 2 ** -21), depth && depth.skipHidden ? 1 : 0]);
 }
 
 /**
@@ -87,7 +93,7 @@ export function prepareFrame(p) {
   const grid = makeGrid({ width: p.size[0], height: p.size[1], tileSize: p.tileSize, slices: p.slices, near: c.near, far: c.far, sliceNear: p.sliceNear, projection: c.projection, lodPixels: p.lodPixels });
   const view = mat4.translate(new Float64Array(16), /** @type {any} */ (c.view), /** @type {any} */ (p.origin));
   const u = p.uniforms;
-  fillUniforms(u, grid, p.layout, view, p.count);
+  fillUniforms(u, grid, p.layout, view, p.count, c.depth);
   // Same camera, grid, lights and mode as the last frame: its lists are still right.
   const key = [...u.clGrid, ...u.clScreen, ...u.clSlicing, ...u.clProj, ...u.clProjZ, ...u.clView, ...u.clCounts, p.cpu ? 1 : 0];
   /** @type {import('../passes/pipeline.js').Frame} */

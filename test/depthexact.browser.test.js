@@ -10,22 +10,9 @@ import { mat4 } from 'gl-matrix';
 import { createClusteredLighting } from '../src/index.js';
 import { plazaLights, plazaMesh } from '../scenes/plaza.js';
 import { SCENE_VERT, createSceneRenderer } from '../scenes/renderer.js';
-import { compareImages, glassOverOpaque, makeContext, renderPixels } from './helpers/gpu.js';
+import { compareImages, countFragment, glassOverOpaque, makeContext, renderPixels } from './helpers/gpu.js';
 
 const W = 96, H = 64;
-
-/** Lights each fragment walks (clBegin/clNext: the entries it fetches), into an R32F image. */
-const countFragment = (chunk) => `#version 300 es
-precision highp float;
-${chunk}
-in vec3 vPos;
-in vec3 vNormal;
-out vec4 outCount;
-void main() {
-  float n = 0.0;
-  for (ClCursor c = clBegin(gl_FragCoord.xy, vPos); clNext(c);) n += 1.0;
-  outCount = vec4(n, 0.0, 0.0, 1.0);
-}`;
 
 /** @param {WebGL2RenderingContext} gl @param {any} cl @param {any} mesh @param {ArrayLike<number>} viewProj */
 function walkedPerFragment(gl, cl, mesh, viewProj) {

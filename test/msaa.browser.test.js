@@ -4,7 +4,8 @@
 // the brute-force image sample for sample. With depth-aware culling the depth must be a
 // single-sample texture (cl.depthPrepass makes one; WebGL2 cannot read a multisampled one), and
 // a sample of a surface that no pixel centre of its tile sees may then lose a light: measured,
-// and held to the edge pixels (where the samples of a pixel see more than one surface).
+// and held to the edge pixels (where the samples of a pixel see more than one surface). The
+// depth is given with skipHidden: false (the guide's advice for MSAA, test/hidden.browser.test.js).
 import { describe, expect, test } from 'vitest';
 import { createClusteredLighting } from '../src/index.js';
 import { plazaLights, plazaMesh } from '../scenes/plaza.js';
@@ -73,7 +74,11 @@ describe('MSAA', () => {
     cl.setLights(plazaLights(2048));
     cl.resize(W, H); // the size in pixels: samples do not change gl_FragCoord units
     const r = createSceneRenderer(gl, cl, plazaMesh());
-    const depth = depthCulling === 'off' ? null : cl.depthPrepass(r.drawDepth(cam.viewProj)); // single-sample, same size
+    // single-sample, same size; skipHidden false, as the guide says for MSAA: the canvas is not
+    // antialiased, so depthPrepass() would give fragments behind their pixel centre's depth no
+    // light, and a sample of theirs on an edge can be visible (measured with it: 145 of 6,144
+    // pixels differ, all of them edge pixels, by up to 75/255)
+    const depth = depthCulling === 'off' ? null : cl.depthPrepass(r.drawDepth(cam.viewProj), { skipHidden: false });
     cl.update({ view: cam.view, projection: cam.projection, depth });
     const target = msaaTarget(gl);
     const frame = (mode) => target.render(() => r.draw({ viewProj: cam.viewProj, eye: cam.eye, mode, alpha: 0.5 }));

@@ -124,3 +124,17 @@ export function plazaFrame(gl, cl, cam, w, h) {
   const renderer = createSceneRenderer(gl, cl, plazaMesh());
   return { renderer, before: renderPixels(gl, renderer, { viewProj: cam.viewProj, eye: cam.eye }) };
 }
+
+/** A fragment shader: the lights each fragment walks (clBegin/clNext: the entries it fetches), in red. @param {string} chunk */
+export const countFragment = (chunk) => `#version 300 es
+precision highp float;
+${chunk}
+in vec3 vPos;
+in vec3 vNormal;
+out vec4 outCount;
+void main() {
+  float n = 0.0;
+  for (ClCursor c = clBegin(gl_FragCoord.xy, vPos); clNext(c);) n += 1.0;
+  outCount = vec4(n, 0.0, 0.0, 1.0);
+}`;
+
