@@ -87,9 +87,9 @@ int clClusterSlot(ClTile ti, float d, int f) {
 // depth shows at that pixel? It lies beyond that surface's depths (clBeyond), so the
 // application's pass, which draws that surface with depth testing, never shows it: it is drawn
 // over, or fails the depth test. The forward chunk then shades it with no light at all (the
-// plaza's overdraw: 38 % of its fragments; the forward pass 1.4-1.7x faster where lists are
-// long). Only where update() said the depth may be read while shading (clDepthParams.w); never
-// at a pixel without geometry.
+// plaza's overdraw: 38 % of its fragments; the forward pass 1.4x-1.75x faster at 4,096-16,384
+// lights, docs/benchmark.md). Only where update() said the depth may be read while shading
+// (clDepthParams.w); never at a pixel without geometry.
 bool clHidden(vec2 fragCoord, float d) {
 #if CL_DEPTH_CULLING
   if (clDepthParams.w == 0.0) return false;
