@@ -27,6 +27,8 @@ import { randomScene } from '../helpers/scenes.js';
  * @property {Layer[]} layers
  * @property {number} [exposure]
  * @property {boolean} [expectOverflow] the scene must overflow at least one cluster record
+ * @property {boolean} [depthPrepass] the page runs cl.depthPrepass over the opaque layers and gives update() that
+ *   depth: depth-aware culling, and fragments hidden behind the depth of their pixel skipped (skipHidden)
  *
  * @typedef {{name: string, about: string, build?: () => SceneSpec,
  *            three?: {width: number, height: number, options: Record<string, any>}}} Scene
@@ -184,6 +186,11 @@ export const SCENES = [
     build: () => ({ width: 96, height: 64, options: { ...RECORDS, maxLights: 256, tileSize: 16, slices: 16, maskFormat: 'rgba8' },
       camera: YARD_CAMERA, lights: plazaLights(256, { range: 5, intensity: 3 }).map((l) => ({ ...l, position: [l.position[0] / 3, l.position[1], l.position[2] / 3] })),
       layers: [{ mesh: yard }, ...TRANSPARENT], exposure: 0.7 }),
+  },
+  {
+    name: 'depth-prepass-float', about: 'the yard and its blended walls with the module\'s depth pre-pass of the opaque layer: depth-aware culling, hidden fragments skipped, glass in front walking the masks',
+    build: () => ({ width: 96, height: 64, options: { ...RECORDS, maxLights: 256, tileSize: 16, slices: 16, maskFormat: 'float' },
+      camera: YARD_CAMERA, lights: [...spots(47, 48), ...lanterns()], layers: [{ mesh: yard }, ...TRANSPARENT], exposure: 1.2, depthPrepass: true }),
   },
   {
     name: 'random-seed3-float', about: 'seeded random scene (test/helpers/scenes.js seed 3) in a room, float masks',

@@ -125,8 +125,12 @@ async function scene(name) {
     cl.setLights(s.lights);
     cl.resize(s.width, s.height);
     const cam = camera({ ...s.camera, aspect: s.width / s.height });
-    cl.update({ view: cam.view, projection: cam.projection });
     const renderers = s.layers.map((l) => createSceneRenderer(gl, cl, l.mesh()));
+    // The README's fast path where the scene asks for it: the opaque layers' depth, then update().
+    const depth = s.depthPrepass
+      ? cl.depthPrepass((g) => s.layers.forEach((l, i) => { if ((l.alpha ?? 1) >= 1) renderers[i].drawDepth(cam.viewProj)(g); }))
+      : null;
+    cl.update({ view: cam.view, projection: cam.projection, ...(depth ? { depth } : {}) });
     const frame = { viewProj: cam.viewProj, eye: cam.eye, exposure: s.exposure ?? 1 };
     const clustered = render(gl, renderers, s.layers, { ...frame, mode: 0 });
     const brute = render(gl, renderers, s.layers, { ...frame, mode: 1 });
@@ -134,7 +138,9 @@ async function scene(name) {
     const got = await cl.readClusters();
     const g = makeGrid({ width: s.width, height: s.height, tileSize: cl.info.grid?.tileSize ?? 32, slices: cl.info.grid?.slices ?? 24,
       near: s.camera.near ?? 0.1, far: s.camera.far ?? 200, sliceNear: s.options.sliceNear ?? null, projection: cam.projection });
-    const ref = referenceCull(g, viewLights(cam.view, cl.packedLights, s.lights.length));
+    // With a depth, the reference culls with the same per-tile depths the GPU reduced.
+    const tiles = depth ? (await cl.readDepthBounds()).tiles : undefined;
+    const ref = referenceCull(g, viewLights(cam.view, cl.packedLights, s.lights.length), tiles);
     const lists = compareLists(ref, { ...got, capacity: cl.capacity });
     const out = {
       name, width: s.width, height: s.height, lights: s.lights.length, maskFormat: cl.maskFormat, capacity: cl.capacity,
