@@ -5,35 +5,13 @@
 // the depths its tile's lists serve walks the masks instead (glsl/clustered.glsl): the image
 // equals the brute-force loop in every case.
 import { describe, expect, test } from 'vitest';
-import * as twgl from 'twgl.js';
 import { mat4 } from 'gl-matrix';
 import { createClusteredLighting } from '../src/index.js';
 import { plazaLights, plazaMesh } from '../scenes/plaza.js';
-import { SCENE_VERT, createSceneRenderer } from '../scenes/renderer.js';
-import { compareImages, countFragment, glassOverOpaque, makeContext, renderPixels } from './helpers/gpu.js';
+import { createSceneRenderer } from '../scenes/renderer.js';
+import { compareImages, glassOverOpaque, makeContext, renderPixels, walkedImage } from './helpers/gpu.js';
 
 const W = 96, H = 64;
-
-/** @param {WebGL2RenderingContext} gl @param {any} cl @param {any} mesh @param {ArrayLike<number>} viewProj */
-function walkedPerFragment(gl, cl, mesh, viewProj) {
-  gl.getExtension('EXT_color_buffer_float');
-  const p = twgl.createProgramInfo(gl, [SCENE_VERT, countFragment(cl.glsl)]);
-  const fbi = twgl.createFramebufferInfo(gl, [{ internalFormat: gl.RGBA32F, format: gl.RGBA, type: gl.FLOAT, minMag: gl.NEAREST }, { format: gl.DEPTH_STENCIL, attachmentPoint: gl.DEPTH_STENCIL_ATTACHMENT }], W, H);
-  const buffers = twgl.createBufferInfoFromArrays(gl, { position: mesh.position, normal: mesh.normal });
-  gl.clearColor(0, 0, 0, 0);
-  gl.enable(gl.DEPTH_TEST);
-  gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
-  gl.useProgram(p.program);
-  twgl.setBuffersAndAttributes(gl, p, buffers);
-  cl.setUniforms(p);
-  twgl.setUniforms(p, { uViewProj: viewProj });
-  twgl.drawBufferInfo(gl, buffers);
-  const out = new Float32Array(W * H * 4);
-  gl.readPixels(0, 0, W, H, gl.RGBA, gl.FLOAT, out);
-  gl.bindFramebuffer(gl.FRAMEBUFFER, null);
-  gl.disable(gl.DEPTH_TEST);
-  return out;
-}
 
 /**
  * The plaza shifted by `offset` in x and z, seen from its usual camera shifted alike.
@@ -73,7 +51,7 @@ function renderBoth(s, infinite = false) {
   deep.update({ ...camera, depth: deep.depthPrepass(rd.drawDepth(s.viewProj)) });
   const f = { viewProj: s.viewProj, eye: s.eye };
   const images = { plain: renderPixels(gl, rp, { ...f, mode: 0 }), depth: renderPixels(gl, rd, { ...f, mode: 0 }), brute: renderPixels(gl, rd, { ...f, mode: 1 }) };
-  const walked = { plain: walkedPerFragment(gl, plain, s.mesh, s.viewProj), depth: walkedPerFragment(gl, deep, s.mesh, s.viewProj) };
+  const walked = { plain: walkedImage(gl, plain, s.mesh, s.viewProj, W, H), depth: walkedImage(gl, deep, s.mesh, s.viewProj, W, H) };
   expect(gl.getError()).toBe(gl.NO_ERROR);
   return { gl, images, walked, plain, deep, dispose: () => { rp.dispose(); rd.dispose(); plain.dispose(); deep.dispose(); } };
 }

@@ -6,11 +6,10 @@
 // texture, attached to the framebuffer you shade into, is not read by default (reading it would
 // be a feedback loop, and is with skipHidden: true); the defaults and the checks of the option.
 import { afterAll, describe, expect, test } from 'vitest';
-import * as twgl from 'twgl.js';
 import { createClusteredLighting } from '../src/index.js';
 import { addWall, emptyMesh } from '../scenes/geometry.js';
-import { SCENE_VERT, createSceneRenderer } from '../scenes/renderer.js';
-import { camera, compareImages, countFragment, freeContexts, makeContext, renderPixels } from './helpers/gpu.js';
+import { createSceneRenderer } from '../scenes/renderer.js';
+import { camera, compareImages, freeContexts, makeContext, renderPixels, walkedImage } from './helpers/gpu.js';
 
 const W = 96, H = 64;
 afterAll(freeContexts);
@@ -38,29 +37,11 @@ function lighting(gl, o = {}) {
 
 /**
  * Lights walked per pixel by the fragments of `mesh`, drawn without depth testing (every
- * fragment lands, hidden or not), into a float target.
+ * fragment lands, hidden or not); -1 where none did.
  * @param {WebGL2RenderingContext} gl @param {any} cl @param {{position: number[], normal: number[]}} mesh
  */
 function walked(gl, cl, mesh) {
-  gl.getExtension('EXT_color_buffer_float');
-  const p = twgl.createProgramInfo(gl, [SCENE_VERT, countFragment(cl.glsl)]);
-  const fbi = twgl.createFramebufferInfo(gl, [{ internalFormat: gl.RGBA32F, format: gl.RGBA, type: gl.FLOAT, minMag: gl.NEAREST }], W, H);
-  const buffers = twgl.createBufferInfoFromArrays(gl, { position: mesh.position, normal: mesh.normal });
-  gl.viewport(0, 0, W, H);
-  gl.clearColor(-1, 0, 0, 0);
-  gl.disable(gl.DEPTH_TEST);
-  gl.clear(gl.COLOR_BUFFER_BIT);
-  gl.useProgram(p.program);
-  twgl.setBuffersAndAttributes(gl, p, buffers);
-  cl.setUniforms(p);
-  twgl.setUniforms(p, { uViewProj: cam.viewProj });
-  twgl.drawBufferInfo(gl, buffers);
-  const out = new Float32Array(W * H * 4);
-  gl.readPixels(0, 0, W, H, gl.RGBA, gl.FLOAT, out);
-  gl.bindFramebuffer(gl.FRAMEBUFFER, null);
-  gl.deleteFramebuffer(fbi.framebuffer);
-  for (const a of fbi.attachments) gl.deleteTexture(/** @type {WebGLTexture} */ (a));
-  gl.deleteProgram(p.program);
+  const out = walkedImage(gl, cl, mesh, cam.viewProj, W, H, { depthTest: false, empty: -1 });
   return Float32Array.from({ length: W * H }, (_, i) => out[4 * i]);
 }
 

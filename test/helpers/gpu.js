@@ -1,8 +1,9 @@
 // Browser-side test helpers: contexts, cameras, rendering to pixels, image comparison.
 import { mat4 } from 'gl-matrix';
+import * as twgl from 'twgl.js';
 import { addWall, emptyMesh } from '../../scenes/geometry.js';
 import { plazaLights, plazaMesh } from '../../scenes/plaza.js';
-import { createSceneRenderer } from '../../scenes/renderer.js';
+import { SCENE_VERT, createSceneRenderer } from '../../scenes/renderer.js';
 
 /** @type {WebGL2RenderingContext[]} */
 const contexts = [];
@@ -138,3 +139,39 @@ void main() {
   outCount = vec4(n, 0.0, 0.0, 1.0);
 }`;
 
+/**
+ * Lights walked per pixel (countFragment) by the fragments of `mesh`, into a w x h RGBA32F target:
+ * red the count, alpha 1 where a fragment landed (pixels without one: red `empty`, alpha 0).
+ * depthTest: the nearest fragment's count; false: the last drawn one's, hidden or not.
+ * @param {WebGL2RenderingContext} gl @param {any} cl @param {{position: number[], normal: number[]}} mesh
+ * @param {ArrayLike<number>} viewProj @param {number} w @param {number} h @param {{depthTest?: boolean, empty?: number}} [o]
+ */
+export function walkedImage(gl, cl, mesh, viewProj, w, h, o = {}) {
+  const depthTest = o.depthTest ?? true;
+  gl.getExtension('EXT_color_buffer_float');
+  const p = twgl.createProgramInfo(gl, [SCENE_VERT, countFragment(cl.glsl)]);
+  const attachments = [{ internalFormat: gl.RGBA32F, format: gl.RGBA, type: gl.FLOAT, minMag: gl.NEAREST }];
+  if (depthTest) attachments.push(/** @type {any} */ ({ format: gl.DEPTH_STENCIL, attachmentPoint: gl.DEPTH_STENCIL_ATTACHMENT }));
+  const fbi = twgl.createFramebufferInfo(gl, attachments, w, h);
+  const buffers = twgl.createBufferInfoFromArrays(gl, { position: mesh.position, normal: mesh.normal });
+  gl.viewport(0, 0, w, h);
+  gl.clearColor(o.empty ?? 0, 0, 0, 0);
+  if (depthTest) gl.enable(gl.DEPTH_TEST); else gl.disable(gl.DEPTH_TEST);
+  gl.clear(gl.COLOR_BUFFER_BIT | (depthTest ? gl.DEPTH_BUFFER_BIT : 0));
+  gl.useProgram(p.program);
+  twgl.setBuffersAndAttributes(gl, p, buffers);
+  cl.setUniforms(p);
+  twgl.setUniforms(p, { uViewProj: viewProj });
+  twgl.drawBufferInfo(gl, buffers);
+  const out = new Float32Array(w * h * 4);
+  gl.readPixels(0, 0, w, h, gl.RGBA, gl.FLOAT, out);
+  gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+  gl.disable(gl.DEPTH_TEST);
+  gl.deleteFramebuffer(fbi.framebuffer);
+  for (const a of fbi.attachments) {
+    if (a instanceof WebGLTexture) gl.deleteTexture(a); else gl.deleteRenderbuffer(/** @type {WebGLRenderbuffer} */ (a));
+  }
+  for (const b of Object.values(buffers.attribs || {})) gl.deleteBuffer(b.buffer);
+  gl.deleteProgram(p.program);
+  return out;
+}
