@@ -13,6 +13,8 @@
 //                                also "lean": true (the leanest forward variant), "prepass": true/false (the depth pre-pass)
 //   --frames N                   timed frames per configuration (default 12)
 //   --counts                     also count lights evaluated / reaching per fragment (slow at high counts)
+//   --cpu                        no gl.finish() brackets: frame and CPU ms per frame (update() + draw issued)
+//                                as the benchmark measures them, and GPU timer queries where the browser has them
 //   --min                        each pass's fastest frame instead of the median (a shared, loaded machine;
 //                                not at high light counts: the first timed frame can run before the
 //                                automatic capacity has grown, with shorter records and a cheaper compaction)
@@ -21,7 +23,7 @@ import { buildPages, serve } from './serve.mjs';
 
 /** @param {string[]} argv */
 function parseArgs(argv) {
-  const o = { browser: 'chromium', scene: 'plaza', lights: 4096, width: 320, height: 180, eps: /** @type {number | null} */ (1 / 16), frames: 12, counts: false, min: false,
+  const o = { browser: 'chromium', scene: 'plaza', lights: 4096, width: 320, height: 180, eps: /** @type {number | null} */ (1 / 16), frames: 12, counts: false, min: false, cpu: false,
     configs: /** @type {{name: string, options: Record<string, any>}[]} */ ([]) };
   for (let i = 0; i < argv.length; i++) {
     const a = argv[i], next = () => argv[++i];
@@ -33,6 +35,7 @@ function parseArgs(argv) {
     else if (a === '--frames') o.frames = Number(next());
     else if (a === '--counts') o.counts = true;
     else if (a === '--min') o.min = true;
+    else if (a === '--cpu') o.cpu = true;
     else if (a === '--config') {
       const s = next(), k = s.indexOf('=');
       o.configs.push({ name: k > 0 ? s.slice(0, k) : s, options: k > 0 ? JSON.parse(s.slice(k + 1)) : {} });
@@ -58,20 +61,20 @@ async function main() {
       tileSize: undefined, slices: undefined, sliceNear: undefined, capacity: undefined, maskFormat: 'auto',
       variant: c.options.lean ? { name: 'lean', lean: true } : null, options: Object.fromEntries(Object.entries(c.options).filter(([k]) => k !== 'lean' && k !== 'prepass')),
       prepass: c.options.prepass,
-      batch, profile: o.min ? 'min' : true, checkBuckets: false,
+      batch, profile: o.cpu ? false : o.min ? 'min' : true, checkBuckets: false,
     }));
     const group = { reference: null, methods, protocol: { warmup: 3, frames: o.frames, minFrames: 3, budgetMs: 60_000 }, measure: { image: false, counting: o.counts } };
-    console.log(`profile: ${browser.name} ${browser.version}, ${o.scene}, ${o.lights} lights, ${o.width}x${o.height}, ${o.configs.length} configuration(s), gl.finish() around every pass`);
+    console.log(`profile: ${browser.name} ${browser.version}, ${o.scene}, ${o.lights} lights, ${o.width}x${o.height}, ${o.configs.length} configuration(s), ${o.cpu ? 'no brackets (timer queries where available)' : 'gl.finish() around every pass'}`);
     const r = await browser.runGroup(server.url, group, 1_800_000, (s) => { if (/^setup \d+ failed/.test(s)) console.log(`  ${s}`); });
     if (r.failed) throw new Error(r.failed);
     console.log(`renderer: ${r.info?.renderer}`);
     const passes = [...new Set(r.methods.flatMap((/** @type {any} */ m) => Object.keys(m.gpuMsByPass || {})))];
-    const head = ['config', 'frame ms', ...passes.map((p) => `${p} ms`), 'grid', 'walked', 'evaluated', 'FP ratio', 'FN'];
+    const head = ['config', 'frame ms', 'CPU ms', ...passes.map((p) => `${p} ms`), 'grid', 'walked', 'evaluated', 'FP ratio', 'FN'];
     /** @type {string[][]} */ const rows = r.methods.map((/** @type {any} */ m, /** @type {number} */ k) => {
       if (m.failed) return [o.configs[k].name, `FAILED: ${m.failed}`];
       const g = m.grid ? `${m.grid.tilesX}x${m.grid.tilesY}x${m.grid.slices}` : '-';
       const c = m.culling;
-      return [o.configs[k].name, fmt(median(m.ms)), ...passes.map((p) => fmt(m.gpuMsByPass?.[p])), g,
+      return [o.configs[k].name, fmt(median(m.ms)), fmt(median(m.cpuMs || [])), ...passes.map((p) => fmt(m.gpuMsByPass?.[p])), g,
         c ? fmt(c.walkedPerFragment?.mean) : '-', c ? fmt(c.evaluatedPerFragment.mean) : '-', c ? c.falsePositiveRatio?.toFixed(2) ?? '-' : '-', c ? String(c.falseNegatives) : '-'];
     });
     const width = head.map((h, i) => Math.max(h.length, ...rows.map((row) => String(row[i] ?? '').length)));

@@ -1,6 +1,6 @@
 #version 300 es
-// Pass depthBounds: one fragment per tile reads the tile's pixels of the application's depth
-// texture and writes what the tile's lists serve (tiles.glsl): the view depths [lo, hi] of its
+// Pass depthBounds, step 2 of 2: one fragment per tile reads the tile's rows as depthRows.frag
+// reduced them from the application's depth texture and writes what the tile's lists serve (tiles.glsl): the view depths [lo, hi] of its
 // geometry, widened by the depth buffer's quantisation and by float32 rounding of positions far
 // from the origin, their fine slices and the clusters over them.
 //   CL_DEPTH_CULLING 1 "behind": a visible fragment lies in front of its pixel's opaque depth, so
@@ -11,7 +11,7 @@
 #include "grid"
 #include "tiles"
 
-// clDepth (the application's depth, red channel) and clDepthParams: tiles.glsl
+uniform highp usampler2D clDepthRows; // depthRows.frag: (lo, hi float bits, empty) per tile column and pixel row
 uniform int clDepthValid;         // 0: no depth this frame, every depth is possible
 
 layout(location = 0) out uvec4 clTileOut;
@@ -29,19 +29,14 @@ uvec4 clEncodeTile(float lo, float hi, bool covered) {
 void main() {
   ivec2 t = ivec2(gl_FragCoord.xy);
   if (clDepthValid == 0) { clTileOut = clEncodeTile(0.0, 3.0e38, false); return; }
-  ivec2 p0 = t * clGrid.w;
-  ivec2 p1 = min(p0 + clGrid.w, ivec2(clScreen.xy));
+  int y0 = t.y * clGrid.w, y1 = min(y0 + clGrid.w, int(clScreen.y));
   float lo = 3.0e38, hi = 0.0;
   bool empty = false;
-  for (int y = p0.y; y < p1.y; y++) {
-    for (int x = p0.x; x < p1.x; x++) {
-      float z = texelFetch(clDepth, ivec2(x, y), 0).r;
-      if (z == clDepthParams.x) { empty = true; continue; }
-      // half a step of the depth buffer each way keeps the reduction conservative
-      vec2 ab = clViewDepthsOf(z);
-      lo = min(lo, ab.x);
-      hi = max(hi, ab.y);
-    }
+  for (int y = y0; y < y1; y++) {
+    uvec4 row = texelFetch(clDepthRows, ivec2(t.x, y), 0);
+    lo = min(lo, uintBitsToFloat(row.x));
+    hi = max(hi, uintBitsToFloat(row.y));
+    empty = empty || row.z != 0u;
   }
   // A shaded point's depth comes from its float32 position, which is off by a few ulps of its
   // distance from the origin: widen by the eye's distance from the origin (clView's translation)

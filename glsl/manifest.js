@@ -8,6 +8,7 @@ import common from './common.glsl?raw';
 import compactFrag from './compact.frag?raw';
 import compactCountFrag from './compactCount.frag?raw';
 import compactVert from './compact.vert?raw';
+import depthRowsFrag from './depthRows.frag?raw';
 import depthTilesFrag from './depthTiles.frag?raw';
 import discardFrag from './discard.frag?raw';
 import fullscreenVert from './fullscreen.vert?raw';
@@ -31,7 +32,7 @@ import tileMaskFrag from './tileMask.frag?raw';
 /** All GLSL sources by the name `#include` and the passes use. */
 export const sources = Object.freeze({
   bounds, boundsRecord, brdf, clustered, common, grid, levels, lights, maskQuad, masks, records, tests, tiles,
-  'depthTiles.frag': depthTilesFrag,
+  'depthRows.frag': depthRowsFrag, 'depthTiles.frag': depthTilesFrag,
   'compact.vert': compactVert, 'compact.frag': compactFrag, 'compactCount.frag': compactCountFrag, 'discard.frag': discardFrag, 'fullscreen.vert': fullscreenVert,
   'lightBounds.vert': lightBoundsVert, 'lightRaster.vert': lightRasterVert, 'occupancy.frag': occupancyFrag,
   'selfTest.vert': selfTestVert, 'sliceLevels.frag': sliceLevelsFrag, 'stats.frag': statsFrag, 'sliceMask.frag': sliceMaskFrag,

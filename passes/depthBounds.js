@@ -1,6 +1,8 @@
-// Pass depthBounds (depth-aware culling): reduce the application's depth texture, one fragment
-// per tile, to what the tile's lists serve (glsl/tiles.glsl: view depths, fine slices, clusters)
-// in an RGBA32UI texture (integer render targets need no extension); nothing is read back.
+// Pass depthBounds (depth-aware culling): reduce the application's depth texture to what each
+// tile's lists serve (glsl/tiles.glsl: view depths, fine slices, clusters) in an RGBA32UI
+// texture (integer render targets need no extension); nothing is read back. Two draws: each
+// tile's pixel rows (glsl/depthRows.frag, a tilesX x height target), then each tile's rows
+// (glsl/depthTiles.frag).
 // Disabled, it keeps a 1x1 placeholder (the programs then read the plain tile from constants).
 
 import { buildProgram } from '../gl/program.js';
@@ -20,7 +22,9 @@ import { passShell } from './fullscreen.js';
 export function createDepthBoundsPass(gl, ctx) {
   const { tracker } = ctx;
   const program = ctx.enabled ? buildProgram(gl, tracker, { pass: 'depthBounds', vert: 'fullscreen.vert', frag: 'depthTiles.frag', sources: ctx.sources, defines: ctx.defines }) : null;
-  const locs = program ? frameLocations(gl, program, ['clDepth', 'clDepthValid']) : {};
+  const locs = program ? frameLocations(gl, program, ['clDepthRows', 'clDepthValid']) : {};
+  const rowsProgram = ctx.enabled ? buildProgram(gl, tracker, { pass: 'depthBounds', vert: 'fullscreen.vert', frag: 'depthRows.frag', sources: ctx.sources, defines: ctx.defines }) : null;
+  const rowsLocs = rowsProgram ? frameLocations(gl, rowsProgram, ['clDepth']) : {};
   const shell = passShell(gl, tracker), { targets } = shell;
   // Without a depth the tiles are plain; once written so, frames without a depth skip the pass.
   let plain = false;
@@ -42,6 +46,7 @@ export function createDepthBoundsPass(gl, ctx) {
     resize(layout) {
       targets.release();
       targets.add(gl.RGBA32UI, ctx.enabled ? layout.tilesX : 1, ctx.enabled ? layout.tilesY : 1, [0, 0, 0, 0], ctx.enabled);
+      if (ctx.enabled) targets.add(gl.RGBA32UI, layout.tilesX, layout.height, [0, 0, 0, 0]); // the rows (step 1)
       plain = false;
     },
     /**
@@ -51,13 +56,15 @@ export function createDepthBoundsPass(gl, ctx) {
     run(u, depth) {
       if (!program || (!depth && plain)) return;
       plain = !depth;
+      // clDepthParams: a frame uniform (src/frame.js)
+      if (depth) shell.draw(1, /** @type {WebGLProgram} */ (rowsProgram), rowsLocs, u, () => bindTextures(gl, [[rowsLocs.clDepth, depth.texture]]));
       shell.draw(0, program, locs, u, () => {
         gl.uniform1i(locs.clDepthValid, depth ? 1 : 0);
-        bindTextures(gl, [[locs.clDepth, depth ? depth.texture : null]]); // clDepthParams: a frame uniform (src/frame.js)
+        bindTextures(gl, [[locs.clDepthRows, depth ? targets.list[1].tex : null]]);
       });
       gl.bindTexture(gl.TEXTURE_2D, null);
       shell.end();
     },
-    dispose() { shell.dispose(program); },
+    dispose() { shell.dispose(program, rowsProgram); },
   };
 }

@@ -233,6 +233,7 @@ export function atlas(what, blockW, blockH, blocks, maxSize, advice) {
  * @property {number} tilesY
  * @property {number} tiles
  * @property {number} slices clusters per tile
+ * @property {number} height the viewport's height in pixels (the depth reduction's rows)
  * @property {number} fineSlices REFINE * slices
  * @property {number} clusters tiles * slices
  * @property {number} bitsPerTexel lights per mask texel
@@ -287,7 +288,7 @@ export function computeLayout(p) {
   }
   const sliceBlock = p.slices * (2 * REFINE - 1);
   const layout = {
-    tilesX, tilesY, tiles, slices: p.slices, fineSlices: REFINE * p.slices, clusters: tiles * p.slices, bitsPerTexel, words, groups, sliceBlock,
+    tilesX, tilesY, tiles, height: p.height, slices: p.slices, fineSlices: REFINE * p.slices, clusters: tiles * p.slices, bitsPerTexel, words, groups, sliceBlock,
     tileMask: atlas('tile mask', tilesX, tilesY, words, M, advice),
     sliceMask: atlas('slice mask', sliceBlock, 1, words, M, advice),
     tileOcc: atlas('tile occupancy', tilesX, tilesY, groups, M, advice),
