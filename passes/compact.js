@@ -16,6 +16,8 @@ import { applyFrame, frameLocations } from './frame.js';
 import { passTargets } from './layout.js';
 
 const TEXTURES = ['clTileMask', 'clSliceMask', 'clSliceLevels', 'clTileOcc', 'clSliceOcc', 'clBounds', 'clTiles', 'clState'];
+/** clState's texture unit: bindTextures gives each texture of run()'s list (in this order) its index */
+const STATE_UNIT = TEXTURES.indexOf('clState');
 
 /**
  * @param {WebGL2RenderingContext} gl @param {import('./frame.js').PassContext} ctx
@@ -112,15 +114,22 @@ export function createCompactPass(gl, ctx) {
         gl.uniform1i(locs.clPassLayers, l.passRecordLayers);
       };
       const { program, locs } = spots ? programs.spots : programs.points;
+      // One program for the whole chain, its uniforms and textures set once: a pass changes only
+      // its number and the state it reads. A dense scene's chain is tens of passes, and each GL
+      // call is CPU time in the browser (some forty calls a pass before, five now: test/api).
+      gl.useProgram(program);
+      bind(locs, chain ? chain.state[1] : null);
       passes.forEach((fb, p) => {
         gl.bindFramebuffer(gl.FRAMEBUFFER, fb);
         // Tiles without a light draw no quad: their clusters' counts must read 0.
         if (p === 0) gl.clearBufferuiv(gl.COLOR, 0, [0, 0, 0, 0]);
         // The second state texture: a tile a later pass skips must not keep a count of the frame before.
         if (p === 1) gl.clearBufferuiv(gl.COLOR, l.passLayers - 1, [0, 0, 0, 0]);
-        gl.useProgram(program);
-        // pass p reads the state pass p - 1 wrote (pass 0 reads none: the other texture, unread)
-        bind(locs, chain ? chain.state[(p + 1) & 1] : null);
+        // pass p reads the state pass p - 1 wrote (pass 0 reads the other texture, unread; bound above)
+        if (p > 0) {
+          gl.activeTexture(gl.TEXTURE0 + STATE_UNIT);
+          gl.bindTexture(gl.TEXTURE_2D, /** @type {NonNullable<typeof chain>} */ (chain).state[(p + 1) & 1]);
+        }
         gl.uniform1i(locs.clPass, p);
         gl.drawArrays(gl.TRIANGLES, 0, 6 * l.tiles);
       });

@@ -114,6 +114,30 @@ describe('update()', () => {
     expect(counts[65536]).toBe(counts[1024]);
   });
 
+  test('a longer compaction chain costs a few GL calls a pass: the passes share one program set-up', () => {
+    // Dense scenes grow the record capacity ('auto'), and with it the chain of compaction passes
+    // (one per 7 record layers with 8 draw buffers): its per-pass calls are CPU time per frame.
+    /** @type {Record<number, {total: number, draws: number}>} */ const counts = {};
+    for (const capacity of [29 + 28, 29 + 28 * 10]) { // chains of 2 and 11 passes (each ends with the count pass)
+      const { gl: raw } = makeContext(W, H);
+      const w = countingContext(raw);
+      const cl = createClusteredLighting(w.gl, { maxLights: 1024, ...FIXED, maxLightsPerCluster: capacity });
+      cl.setLights(plazaLights(1024, { range: 0.5 }));
+      cl.resize(W, H);
+      cl.update(CAM);
+      w.reset();
+      cl.update(CAM2);
+      counts[capacity] = { total: w.total(), draws: w.calls.get('drawArrays') || 0 };
+      expect(raw.getError()).toBe(raw.NO_ERROR);
+      cl.dispose();
+    }
+    const [a, b] = Object.values(counts);
+    const perPass = (b.total - a.total) / (b.draws - a.draws);
+    console.log(`compaction chain: ${a.draws} -> ${b.draws} draws, ${a.total} -> ${b.total} GL calls: ${perPass.toFixed(1)} calls per added pass`);
+    expect(b.draws - a.draws).toBeGreaterThanOrEqual(9);
+    expect(perPass).toBeLessThanOrEqual(5); // bind the pass's framebuffer and state texture, its number, draw
+  });
+
   test('nothing changed, nothing done: an unchanged frame makes no GL call at all', async () => {
     const { raw, w, cl } = countedSetup(1024);
     const first = await cl.readClusters();
