@@ -11,7 +11,10 @@
 
 // clDepth (the application's depth, red channel) and clDepthParams: tiles.glsl
 
-layout(location = 0) out uvec4 clRowOut; // float bits of lo, hi; 1 if a pixel holds no geometry
+// The float bits of lo and hi; lo's sign bit (a view depth is never negative) set when a pixel
+// of the row holds no geometry. Two channels: this target has a texel per tile column and pixel
+// row (RG32UI: 8 bytes each, 0.2 MB at 1280x720 with 31 px tiles).
+layout(location = 0) out uvec2 clRowOut;
 
 void main() {
   ivec2 r = ivec2(gl_FragCoord.xy); // (tile column, pixel row)
@@ -26,5 +29,5 @@ void main() {
     lo = min(lo, ab.x);
     hi = max(hi, ab.y);
   }
-  clRowOut = uvec4(floatBitsToUint(lo), floatBitsToUint(hi), empty ? 1u : 0u, 0u);
+  clRowOut = uvec2(floatBitsToUint(lo) | (empty ? 0x80000000u : 0u), floatBitsToUint(hi));
 }

@@ -1,8 +1,9 @@
 #version 300 es
 // Pass depthBounds, step 2 of 2: one fragment per tile reads the tile's rows as depthRows.frag
-// reduced them from the application's depth texture and writes what the tile's lists serve (tiles.glsl): the view depths [lo, hi] of its
-// geometry, widened by the depth buffer's quantisation and by float32 rounding of positions far
-// from the origin, their fine slices and the clusters over them.
+// reduced them from the application's depth texture and writes what the tile's lists serve
+// (tiles.glsl): the view depths [lo, hi] of its geometry, widened by the depth buffer's
+// quantisation and by float32 rounding of positions far from the origin, their fine slices and
+// the clusters over them.
 //   CL_DEPTH_CULLING 1 "behind": a visible fragment lies in front of its pixel's opaque depth, so
 //     lo = 0 (everything in front too; a pixel without geometry: everything behind as well);
 //   CL_DEPTH_CULLING 2 "range": [nearest, farthest] of the geometry, no clusters where none.
@@ -11,7 +12,7 @@
 #include "grid"
 #include "tiles"
 
-uniform highp usampler2D clDepthRows; // depthRows.frag: (lo, hi float bits, empty) per tile column and pixel row
+uniform highp usampler2D clDepthRows; // depthRows.frag: (lo | empty << 31, hi) float bits per tile column and pixel row
 uniform int clDepthValid;         // 0: no depth this frame, every depth is possible
 
 layout(location = 0) out uvec4 clTileOut;
@@ -33,10 +34,10 @@ void main() {
   float lo = 3.0e38, hi = 0.0;
   bool empty = false;
   for (int y = y0; y < y1; y++) {
-    uvec4 row = texelFetch(clDepthRows, ivec2(t.x, y), 0);
-    lo = min(lo, uintBitsToFloat(row.x));
+    uvec2 row = texelFetch(clDepthRows, ivec2(t.x, y), 0).xy;
+    lo = min(lo, uintBitsToFloat(row.x & 0x7FFFFFFFu));
     hi = max(hi, uintBitsToFloat(row.y));
-    empty = empty || row.z != 0u;
+    empty = empty || row.x >= 0x80000000u;
   }
   // A shaded point's depth comes from its float32 position, which is off by a few ulps of its
   // distance from the origin: widen by the eye's distance from the origin (clView's translation)

@@ -1,7 +1,7 @@
 // Pass depthBounds (depth-aware culling): reduce the application's depth texture to what each
 // tile's lists serve (glsl/tiles.glsl: view depths, fine slices, clusters) in an RGBA32UI
 // texture (integer render targets need no extension); nothing is read back. Two draws: each
-// tile's pixel rows (glsl/depthRows.frag, a tilesX x height target), then each tile's rows
+// tile's pixel rows (glsl/depthRows.frag, a tilesX x height RG32UI target), then each tile's rows
 // (glsl/depthTiles.frag).
 // Disabled, it keeps a 1x1 placeholder (the programs then read the plain tile from constants).
 
@@ -46,7 +46,7 @@ export function createDepthBoundsPass(gl, ctx) {
     resize(layout) {
       targets.release();
       targets.add(gl.RGBA32UI, ctx.enabled ? layout.tilesX : 1, ctx.enabled ? layout.tilesY : 1, [0, 0, 0, 0], ctx.enabled);
-      if (ctx.enabled) targets.add(gl.RGBA32UI, layout.tilesX, layout.height, [0, 0, 0, 0]); // the rows (step 1)
+      if (ctx.enabled) targets.add(gl.RG32UI, layout.tilesX, layout.height, [0, 0, 0, 0]); // the rows (step 1)
       plain = false;
     },
     /**

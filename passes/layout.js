@@ -315,7 +315,7 @@ export function memoryOf(layout, mask, occupancy, depthCulling) {
     tileMask: tex(layout.tileMask, mask.bytesPerTexel),
     sliceMask: 2 * tex(layout.sliceMask, mask.bytesPerTexel), // level 0 and the coarser levels (passes/sliceLevels.js)
     occupancy: occupancy ? tex(layout.tileOcc, 4) + tex(layout.sliceOcc, 4) : 0,
-    tiles: depthCulling ? layout.tiles * 16 : 0,
+    tiles: depthCulling ? layout.tiles * 16 + layout.tilesX * layout.height * 8 : 0, // each tile, and each tile column's pixel rows (passes/depthBounds.js)
     // every layer, and a chain's two RG32UI state textures (passes/compact.js)
     records: recordTexels * (16 * layout.recordLayers + (layout.passes > 1 ? 2 * 8 : 0)),
   };
