@@ -18,6 +18,8 @@
  * @property {() => void} disposeAll delete everything still live (idempotent)
  * @property {() => void} forget drop every handle without deleting (the context was lost)
  * @property {(o: unknown) => boolean} released was this object deleted by us? (restoreState must not rebind it)
+ * @property {(o: unknown) => boolean} owns is this object one of ours and live (not released, not forgotten with a lost
+ *   context)? Answered here, where gl.isTexture() and its kin are synchronous round trips to the GPU process in Chromium
  */
 
 /**
@@ -63,5 +65,6 @@ export function createTracker(gl) {
     disposeAll: () => { for (const o of [...live.keys()]) release(o); },
     forget: () => live.clear(),
     released: (o) => !!o && typeof o === 'object' && dead.has(/** @type {object} */ (o)),
+    owns: (o) => !!o && typeof o === 'object' && live.has(/** @type {object} */ (o)),
   };
 }

@@ -44,8 +44,8 @@ import { createPassTimers } from './timers.js';
 /**
  * @param {WebGL2RenderingContext} gl @param {import('../gl/tracker.js').Tracker} tracker
  * @param {{wanted: 'auto' | 'rgba8' | 'float', occupancy: boolean, maxLights: number, checkErrors: boolean,
- *          gpuTimers: boolean | 'finish', depthCulling: 'auto' | 'off' | 'behind' | 'range', stats: boolean}} o stats: reduce every frame's
- *          records to statistics read back frames later (passes/stats.js), for the grid controller
+ *          gpuTimers: boolean | 'finish', depthCulling: 'auto' | 'off' | 'behind' | 'range', stats: boolean}} o stats: reduce the records
+ *          to statistics every STATS_EVERY frames, read back frames later (passes/stats.js), for the grid controller
  */
 export function createPipeline(gl, tracker, o) {
   /** @type {Record<string, {ok: boolean, reason: string}>} */ const selfTest = {};
@@ -95,9 +95,9 @@ export function createPipeline(gl, tracker, o) {
     gl.texSubImage2D(gl.TEXTURE_2D, 0, 0, 0, w, h, format, type, data);
     gl.bindTexture(gl.TEXTURE_2D, null);
   }
-  /** This frame's records (GPU- or CPU-made alike) into the statistics, unless a readback is in flight. @param {import('../glsl/frameUniforms.js').FrameUniforms} u */
+  /** This frame's records (GPU- or CPU-made alike) into the statistics, every STATS_EVERY frames (passes/stats.js). @param {import('../glsl/frameUniforms.js').FrameUniforms} u */
   function recordStats(u) {
-    if (o.stats && !stats.busy) step('stats', () => stats.run(u, /** @type {WebGLTexture} */ (compact.texture), frames));
+    if (o.stats && !stats.idle(frames)) step('stats', () => stats.run(u, /** @type {WebGLTexture} */ (compact.texture), frames));
   }
   /** Every layer of the records (CPU lists: layer-major uints, passes/layout.js). @param {Uint32Array} layers */
   function uploadRecords(layers) {

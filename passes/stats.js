@@ -4,6 +4,11 @@
 // when the frames before have left the queue) takes the 16 bytes once the fence has signalled,
 // and until then no new statistics are started. The grid controller (src/adaptive.js) lives on
 // these: results a few frames old.
+// Every STATS_EVERY frames, not every frame: taking the 16 bytes (getBufferSubData) is a
+// synchronous round trip to the GPU process even after the fence, in Chromium and Firefox alike
+// (0.35-0.41 ms on an idle context; 1.05 ms a frame in the benchmark, 256 plaza lights at
+// 320x180, where the pre-pass's draw was still queued before it). A new layout (a resize, a new
+// capacity) is measured at once, so the controller sees its own decision without the wait.
 
 import { buildProgram } from '../gl/program.js';
 import { frameLocations } from './frame.js';
@@ -13,6 +18,9 @@ import { passShell } from './fullscreen.js';
  * @typedef {{maxPerCluster: number, pairs: number, nonEmpty: number, overflowed: number, frame: number, layout: number}} RecordStats
  *   layout: which layout they were made with (it counts resizes), so that statistics of an old grid are not taken for the new
  */
+
+/** Frames from the start of one statistics readback to the next (a new layout starts one at once). */
+export const STATS_EVERY = 8;
 
 /**
  * @param {WebGL2RenderingContext} gl @param {import('./frame.js').PassContext} ctx
@@ -33,14 +41,17 @@ export function createStatsPass(gl, ctx) {
   /** @type {{sync: WebGLSync, frame: number, layout: number} | null} */ let pending = null;
   /** @type {RecordStats | null} */ let latest = null;
   let w = 0, h = 0, generation = 0;
+  let startedFrame = -Infinity, startedGeneration = -1; // the last readback started
+  /** @param {number} frame */
+  const idle = (frame) => !!pending || (frame - startedFrame < STATS_EVERY && startedGeneration === generation);
 
   return {
     /** The newest statistics that arrived, or null. */
     get latest() { return latest; },
     /** Which layout is in use (statistics of another say nothing about it). */
     get layout() { return generation; },
-    /** Is a readback still in flight (then run() starts none)? */
-    get busy() { return !!pending; },
+    /** Does run() start nothing this frame: a readback is in flight, or the last started under STATS_EVERY frames ago on this layout? @param {number} frame */
+    idle,
     /** @param {import('./layout.js').Layout} layout */
     resize(layout) {
       targets.release();
@@ -53,11 +64,13 @@ export function createStatsPass(gl, ctx) {
       generation++;
     },
     /**
-     * Reduce this frame's records and start their readback (skipped while one is in flight).
+     * Reduce this frame's records and start their readback (skipped while idle(frame)).
      * @param {import('../glsl/frameUniforms.js').FrameUniforms} u @param {WebGLTexture} records @param {number} frame
      */
     run(u, records, frame) {
-      if (pending) return;
+      if (idle(frame)) return;
+      startedFrame = frame;
+      startedGeneration = generation;
       programs.forEach(({ program, locs }, k) => shell.draw(k, program, locs, u, () => {
         gl.activeTexture(gl.TEXTURE0);
         gl.bindTexture(gl.TEXTURE_2D_ARRAY, records);

@@ -1,6 +1,6 @@
 // The grid controller: what the module picks when tileSize or maxLightsPerCluster is 'auto' (the
 // defaults). The tile size follows the viewport; the capacity follows the lights, from the record
-// statistics the GPU reduces every frame and hands back a few frames later (passes/stats.js): no
+// statistics the GPU reduces every 8th frame and hands back a few frames later (passes/stats.js): no
 // readback waits, and a decision never depends on the frame it is applied to. Every grid gives
 // exact lists; the controller only trades compaction work against shading work.
 //   tile size  round((width * height)^(1/4)) pixels, within [4, 64]: 15 at 320x180, 31 at

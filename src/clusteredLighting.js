@@ -47,7 +47,7 @@ export function createClusteredLighting(gl, options) {
   /** @type {number} */ const maxLayers = gl.getParameter(gl.MAX_ARRAY_TEXTURE_LAYERS);
   /** @type {number} */ const maxDrawBuffers = Math.min(gl.getParameter(gl.MAX_DRAW_BUFFERS), gl.getParameter(gl.MAX_COLOR_ATTACHMENTS));
   const o = parseOptions(options, maxLayers);
-  const { maxLights, slices, occupancy, depthCulling } = o;
+  const { maxLights, slices, occupancy, depthCulling, preserveAll } = o;
   const grids = createGridController({ tileSize: o.tileSize, capacity: o.capacity, maxCapacity: maxCapacity(maxLayers) });
   let culling = o.culling, lodPixels = o.lodPixels;
 
@@ -295,7 +295,10 @@ export function createClusteredLighting(gl, options) {
     /**
      * Run a depth pre-pass into the module's own depth texture (the shaded viewport's size):
      * clears it, turns on depth testing with colour writes off, calls draw(gl) for you to draw
-     * your opaque geometry (a depth-only program is cheapest), restores your state, and returns
+     * your opaque geometry (a depth-only program is cheapest), restores your state as update() does
+     * (preserveState; with 'bindings' it reads back no depth state either, each value a round trip to
+     * the GPU process, and leaves depthMask true, depthFunc LESS and clearDepth 1, or GREATER and 0
+     * when reversed: the values it drew with), and returns
      * what update() takes as camera.depth. reversed: clear to 0 and keep the nearer GREATER depth.
      * skipHidden: the forward chunk gives a fragment behind this depth at its pixel no light (it is
      * never seen; walking its list was the overdraw's cost). Default: true unless the canvas is
@@ -312,7 +315,7 @@ export function createClusteredLighting(gl, options) {
       const o = check.options('depthPrepass', opt, { reversed: false, skipHidden: !gl.getContextAttributes()?.antialias });
       check.bool('depthPrepass reversed', o.reversed);
       check.bool('depthPrepass skipHidden', o.skipHidden);
-      return { ...prepass.run(size[0], size[1], draw, o.reversed), skipHidden: o.skipHidden };
+      return { ...prepass.run(size[0], size[1], draw, o.reversed, preserveAll), skipHidden: o.skipHidden };
     },
 
     /** True while the WebGL context is lost: calls that reach the GPU do nothing then; see onRestored(). */

@@ -34,7 +34,8 @@ import { MAX_LIGHTS, maxCapacity } from '../passes/layout.js';
  *   this many pixels is skipped (its few pixels lose its light). 0..4096 (default 0: off)
  * @property {'bindings' | 'all'} [preserveState] what update() gives back: 'bindings' restores every binding, enable,
  *   viewport, texture unit and unpack flag it touches and leaves blendFunc ONE/ZERO, blendEquation FUNC_ADD, colorMask
- *   all true and UNPACK_ROW_LENGTH 0 (the GL defaults: reading them back is a synchronous round trip in Chromium);
+ *   all true and UNPACK_ROW_LENGTH 0 (the GL defaults: reading them back is a synchronous round trip in Chromium),
+ *   and depthPrepass() leaves depthMask true, depthFunc LESS and clearDepth 1 (GREATER and 0 when reversed);
  *   'all' reads and restores those too, at that cost (default 'bindings')
  * @property {'gpu' | 'cpu'} [culling] 'gpu': the passes build the lists; 'cpu': the float64 reference culler
  *   builds them on the CPU and uploads them (the classic approach, for comparison; same shading) (default 'gpu')

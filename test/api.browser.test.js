@@ -4,6 +4,7 @@ import { describe, expect, test } from 'vitest';
 import * as twgl from 'twgl.js';
 import { LIGHT_FLOATS, LIGHTS_PER_ROW, ShaderError, StateError, createClusteredLighting } from '../src/index.js';
 import { buildProgram } from '../gl/program.js';
+import { STATS_EVERY } from '../passes/stats.js';
 import { createTracker } from '../gl/tracker.js';
 import { sources } from '../glsl/manifest.js';
 import { plazaLights, plazaMesh } from '../scenes/plaza.js';
@@ -63,6 +64,25 @@ describe('update()', () => {
     cl.dispose();
   });
 
+  test('depthPrepass() issues no sync call either: no depth state read back, no isTexture', () => {
+    const { gl: raw } = makeContext(W, H);
+    const w = countingContext(raw);
+    const cl = createClusteredLighting(w.gl, { maxLights: 1024, ...FIXED });
+    cl.setLights(plazaLights(1024));
+    cl.resize(W, H);
+    const r = createSceneRenderer(raw, cl, plazaMesh());
+    cl.update({ ...CAM, depth: cl.depthPrepass(r.drawDepth(cam.viewProj)) }); // the first makes its depth texture
+    w.reset();
+    for (let f = 0; f < 2; f++) cl.update({ ...CAM, depth: cl.depthPrepass(r.drawDepth(cam.viewProj)) });
+    const used = [...w.calls.keys()];
+    expect(used.filter((n) => SYNC_CALLS.includes(n) || /^is(Texture|Framebuffer|Buffer|Program|Shader|Query|Sync)$/.test(n))).toEqual([]);
+    // Chromium and Firefox answer these from the GPU process (0.13-0.32 ms each, measured)
+    const costly = ['DEPTH_FUNC', 'DEPTH_CLEAR_VALUE', 'DEPTH_WRITEMASK', 'COLOR_WRITEMASK', 'BLEND_SRC_RGB'].map((n) => raw[n]);
+    for (const a of w.args.get('getParameter') || []) expect(costly).not.toContain(a[0]);
+    expect(raw.getError()).toBe(raw.NO_ERROR);
+    r.dispose(); cl.dispose();
+  });
+
   test('the adaptive grid only reads statistics back asynchronously: into a buffer, fenced, taken once signalled', async () => {
     const { raw, w, cl } = countedSetup(1024);
     w.reset(); // creation and the first frame build programs; the frames below must not
@@ -82,6 +102,18 @@ describe('update()', () => {
     expect(cl.info.stats).not.toBeNull(); // statistics arrived, frames later
     const used = [...w.calls.keys()].filter((n) => SYNC_CALLS.includes(n)).sort();
     expect(used).toEqual(['clientWaitSync', 'fenceSync', 'getBufferSubData', 'readPixels']);
+    // At most one readback every STATS_EVERY frames (taking it is a round trip to the GPU process,
+    // passes/stats.js); fewer where a fence signals late.
+    /** @type {number[]} */ const started = [];
+    for (let f = 0; f < 64; f++) {
+      const before = w.calls.get('readPixels') || 0;
+      const c = camera({ eye: [1 + f * 0.01, 12, 40], target: [0, 0, 0], aspect: W / H });
+      cl.update({ view: c.view, projection: c.projection });
+      if ((w.calls.get('readPixels') || 0) > before) started.push(f);
+      await new Promise((r) => setTimeout(r, 20));
+    }
+    expect(started.length).toBeGreaterThanOrEqual(2);
+    for (let k = 1; k < started.length; k++) expect(started[k] - started[k - 1]).toBeGreaterThanOrEqual(STATS_EVERY);
     expect(raw.getError()).toBe(raw.NO_ERROR);
     cl.dispose();
   });
@@ -191,7 +223,11 @@ describe('update()', () => {
       textures: Array.from({ length: 8 }, (_, u) => { gl.activeTexture(gl.TEXTURE0 + u); const t = gl.getParameter(gl.TEXTURE_BINDING_2D); return t; }),
       sampler: gl.getParameter(gl.SAMPLER_BINDING),
     });
-    const before = read();
+    gl.depthFunc(gl.LEQUAL);
+    gl.clearDepth(0.25);
+    gl.depthMask(false);
+    const readDepth = () => [gl.getParameter(gl.DEPTH_FUNC), gl.getParameter(gl.DEPTH_CLEAR_VALUE), gl.getParameter(gl.DEPTH_WRITEMASK)];
+    const before = read(), depthBefore = readDepth();
     gl.activeTexture(gl.TEXTURE3);
     cl.resize(W, H);
     cl.update(CAM);
@@ -201,6 +237,25 @@ describe('update()', () => {
       expect({ ...after, src: before.src, eq: before.eq, mask: before.mask }).toEqual(before);
       expect([after.src, after.eq, after.mask]).toEqual([gl.ONE, gl.FUNC_ADD, [true, true, true, true]]);
     } else expect(after).toEqual(before);
+    expect(readDepth()).toEqual(depthBefore); // update() draws no depth
+    // depthPrepass(): the same, and the depth state, also a round trip to read, is left as the
+    // pre-pass drew with it ('bindings') or given back ('all')
+    for (const reversed of [false, true]) {
+      gl.colorMask(true, false, true, false); gl.blendFunc(gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA); gl.blendEquation(gl.FUNC_SUBTRACT);
+      gl.depthFunc(gl.LEQUAL); gl.clearDepth(0.25); gl.depthMask(false);
+      gl.activeTexture(gl.TEXTURE3);
+      const depth = cl.depthPrepass((g) => g.drawArrays(g.TRIANGLES, 0, 3), { reversed });
+      cl.update({ ...CAM, depth });
+      const got = read();
+      if (preserveState === 'bindings') {
+        expect({ ...got, src: before.src, eq: before.eq, mask: before.mask }).toEqual(before);
+        expect([got.src, got.eq, got.mask]).toEqual([gl.ONE, gl.FUNC_ADD, [true, true, true, true]]);
+        expect(readDepth()).toEqual(reversed ? [gl.GREATER, 0, true] : [gl.LESS, 1, true]);
+      } else {
+        expect(got).toEqual(before);
+        expect(readDepth()).toEqual(depthBefore);
+      }
+    }
     expect(after.textures.every((t) => t === tex)).toBe(true);
     expect(gl.getError()).toBe(gl.NO_ERROR);
     cl.dispose();
