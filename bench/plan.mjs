@@ -30,6 +30,14 @@ export const SKIP_ITEMS = Object.keys(VARIANTS).filter((k) => k !== 'lod 8 px');
 export const TUNED = 'lean shader';
 
 /**
+ * The head again, every pass and the forward draw between gl.finish() brackets (the library's
+ * gpuTimers: 'finish', as `npm run profile`): the culling passes' share of the frame in browsers
+ * without timer queries (Firefox, WebKit). The brackets stall the pipeline, so its frame time is
+ * not quoted beside the others; its split is.
+ */
+export const PASS_SPLIT = 'pass split';
+
+/**
  * Our configurations, named. 'head' is the one every ratio quotes: createClusteredLighting(gl)
  * with no option at all, fed the module's depth pre-pass, as the README's first example does.
  * 'nodepth' is the same without the pre-pass (what an application that gives no depth gets).
@@ -80,12 +88,14 @@ function gridOf(grid, scene, width) {
 /**
  * One group: the methods to interleave at one scene / light count / eps / resolution.
  * @param {{scene: string, lights: number, eps: number | null, width: number, height: number, tag: string}} g
- * @param {{grids?: string[], cpu?: boolean, brute?: boolean, engines?: string[], variants?: string[], threeVariants?: string[]}} m
+ * @param {{grids?: string[], cpu?: boolean, brute?: boolean, engines?: string[], variants?: string[], threeVariants?: string[], split?: boolean}} m
+ *   split: also the head with every pass and the forward draw between gl.finish() brackets (PASS_SPLIT)
  */
 function group(g, m) {
   /** @type {any[]} */ const cases = [];
   for (const grid of m.grids || ['head']) cases.push({ ...g, page: 'ours', method: 'gpu-clustered', grid: gridOf(grid, g.scene, g.width), variant: null });
   for (const v of m.variants || []) cases.push({ ...g, page: 'ours', method: 'gpu-clustered', grid: gridOf('head', g.scene, g.width), variant: { name: v, ...VARIANTS[/** @type {keyof typeof VARIANTS} */ (v)] } });
+  if (m.split) cases.push({ ...g, page: 'ours', method: 'gpu-clustered', grid: gridOf('head', g.scene, g.width), variant: { name: PASS_SPLIT }, profile: true });
   if (m.cpu) cases.push({ ...g, page: 'ours', method: 'cpu-clustered', grid: gridOf('head', g.scene, g.width) });
   if (m.brute) cases.push({ ...g, page: 'ours', method: 'brute-force', grid: gridOf('head', g.scene, g.width) });
   for (const e of m.engines || []) {
@@ -137,7 +147,7 @@ function planFor(mode) {
   /** @type {any[]} */ const groups = [];
   if (mode === 'tiny') {
     const t = { scene: 'plaza', lights: 32, eps: 1 / 16, width: 128, height: 72, tag: 'tiny' };
-    groups.push(group(t, { grids: ['head', 'nodepth'], variants: [TUNED], cpu: true, brute: true, engines: ENGINES }));
+    groups.push(group(t, { grids: ['head', 'nodepth'], variants: [TUNED], split: true, cpu: true, brute: true, engines: ENGINES }));
     groups.push(group({ ...t, scene: 'indoor', eps: null }, { grids: ['head'] }));
     groups.push(group({ ...t, scene: 'street', tag: 'skip' }, { variants: SKIP_ITEMS }));
     groups.push(group({ ...t, tag: 'three-state' }, { engines: [THREE_OURS], threeVariants: ['state restore'] }));
@@ -177,7 +187,7 @@ function planFor(mode) {
   groups.push(group({ scene: 'plaza', lights: 4096, eps: 1 / 16, ...R, tag: 'three-state' }, { engines: [THREE_OURS], threeVariants: ['state restore'] }));
   groups.push(group({ scene: 'plaza', lights: 4096, eps: 1 / 16, ...R, tag: 'grid' }, { grids: ['head', 't8', 't12', 't16', 't24', 't32', 's16', 's32', 's128', 'old'] }));
   // The headline light count at the canonical 1280x720 (no brute force: ~3 minutes a frame here).
-  const hd = group({ scene: 'plaza', lights: 4096, eps: 1 / 16, width: 1280, height: 720, tag: 'hd' }, { grids: ['head', 'nodepth'], variants: [TUNED], cpu: true, engines: ['babylon', 'playcanvas', PLAYCANVAS_ISQ] });
+  const hd = group({ scene: 'plaza', lights: 4096, eps: 1 / 16, width: 1280, height: 720, tag: 'hd' }, { grids: ['head', 'nodepth'], variants: [TUNED], split: true, cpu: true, engines: ['babylon', 'playcanvas', PLAYCANVAS_ISQ] });
   hd.noReference = 'no reference image at 1280x720 (the physical reference takes ~8 min there); see the 320x180 rows for errors';
   groups.push(hd);
   return { mode, groups, checkBuckets: false, protocol: { warmup: 10, frames: 40, minFrames: 5, budgetMs: 8000 } };

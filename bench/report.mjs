@@ -2,6 +2,8 @@
 // culler and each other engine), the cut-off sweep's growth per halving of eps, CPU time against
 // light count, false negatives; and the Markdown/console tables that show them.
 
+import { PASS_SPLIT } from './plan.mjs';
+
 /** Ours as every ratio quotes it: the defaults, with the depth pre-pass (plan.mjs GRIDS.head). */
 const HEAD = (/** @type {any} */ c) => c.method === 'gpu-clustered' && c.grid?.name === 'head' && !c.variant;
 /** Ours with the leanest forward variant as well (plan.mjs TUNED). */
@@ -91,8 +93,14 @@ function issue12Targets(cases) {
   const p4 = plaza(4096) || head.find((c) => c.scene === 'plaza' && c.culling);
   const others = head.filter((c) => c.culling && c.scene !== 'plaza').map((c) => ({ scene: c.scene, lights: c.lights, ratio: fp(c) }));
   const hd = plaza(4096, 1280);
-  const fwd = hd?.gpuMsByPass?.forward;
-  const share = hd && fwd != null ? (hd.msMedian - fwd) / hd.msMedian : null;
+  // With timer queries: everything but the forward draw (the depth pre-pass and the CPU's part
+  // included) over the frame. Without (Firefox, WebKit): the pass split variant's culling passes,
+  // each between gl.finish() brackets, over its frame (the brackets' own stalls in neither).
+  const split = cases.find((c) => ok(c) && c.method === 'gpu-clustered' && c.variant?.name === PASS_SPLIT && c.scene === 'plaza' && c.lights === 4096 && c.width === 1280);
+  const timed = hd?.gpuMsByPass?.forward != null ? hd : split?.gpuMsByPass?.forward != null ? split : null;
+  const fwd = timed?.gpuMsByPass?.forward;
+  const passSum = timed === split && split ? Object.entries(split.gpuMsByPass).filter(([k]) => k !== 'forward').reduce((a, [, v]) => a + (v ?? 0), 0) : null;
+  const share = !timed || fwd == null ? null : passSum != null ? passSum / timed.msMedian : (timed.msMedian - fwd) / timed.msMedian;
   const dense = [16384, 65536].map((n) => plaza(n)).filter(Boolean).map((c) => ({ lights: c.lights, overflowed: c.clusterStats?.overflowed ?? null, maxPerCluster: c.clusterStats?.maxPerCluster ?? null }));
   const steps = [4096, 16384, 65536].map((n) => plaza(n)).filter(Boolean);
   const growth = steps.slice(1).map((c, i) => ({ from: steps[i].lights, to: c.lights, frame: c.msMedian / steps[i].msMedian,
@@ -102,7 +110,7 @@ function issue12Targets(cases) {
   return {
     fpPlaza: p4 ? { lights: p4.lights, ratio: fp(p4), met: fp(p4) != null ? fp(p4) <= 1.6 : null } : null,
     fpOther: { scenes: others, met: others.length ? others.every((x) => x.ratio != null && x.ratio <= 2) : null },
-    cullingShareHd: hd ? { frameMs: hd.msMedian, forwardMs: fwd ?? null, share, met: share != null ? share <= 0.2 : null } : null,
+    cullingShareHd: hd ? { frameMs: timed ? timed.msMedian : hd.msMedian, forwardMs: fwd ?? null, share, met: share != null ? share <= 0.2 : null, brackets: timed === split && !!split } : null,
     noOverflowDense: { cases: dense, met: dense.length ? dense.every((x) => x.overflowed === 0) : null },
     growth: { steps: growth, met: growth.length ? growth.every((x) => x.frame <= 4) : null },
     denseVsPlayCanvas: o16 && pc16 ? { oursMs: o16.msMedian, playcanvasMs: pc16.msMedian, playcanvasLights: pc16.lightsUsed, met: o16.msMedian <= pc16.msMedian } : null,
@@ -177,7 +185,7 @@ export function markdown(r) {
   const yes = (/** @type {boolean | null | undefined} */ m) => (m ? 'yes' : m === false ? '**no**' : 'not measured');
   if (t.fpPlaza) L.push(`| lights evaluated / reaching per fragment <= 1.6 (plaza, ${t.fpPlaza.lights} lights) | ${f(t.fpPlaza.ratio, 2)} | ${yes(t.fpPlaza.met)} |`);
   if (t.fpOther.scenes.length) L.push(`| lights evaluated / reaching <= 2.0 (indoor, street, random boxes) | ${t.fpOther.scenes.map((/** @type {any} */ x) => `${x.scene} ${x.lights}: ${f(x.ratio, 2)}`).join(', ')} | ${yes(t.fpOther.met)} |`);
-  if (t.cullingShareHd) L.push(`| culling passes <= 20 % of the frame (plaza, 4096, 1280x720) | ${t.cullingShareHd.share != null ? `${f(100 * t.cullingShareHd.share)} % (frame ${ms(t.cullingShareHd.frameMs)}, forward ${ms(t.cullingShareHd.forwardMs)})` : 'no GPU timers in this browser (npm run profile)'} | ${yes(t.cullingShareHd.met)} |`);
+  if (t.cullingShareHd) L.push(`| culling passes <= 20 % of the frame (plaza, 4096, 1280x720) | ${t.cullingShareHd.share != null ? `${f(100 * t.cullingShareHd.share)} % (frame ${ms(t.cullingShareHd.frameMs)}, forward ${ms(t.cullingShareHd.forwardMs)}${t.cullingShareHd.brackets ? `; no timer queries here: the culling passes of the ${PASS_SPLIT} variant, each between gl.finish() brackets, over its frame` : ''})` : 'no GPU timers in this browser (npm run profile)'} | ${yes(t.cullingShareHd.met)} |`);
   if (t.noOverflowDense.cases.length) L.push(`| no overflowing cluster at 16,384 and 65,536 plaza lights | ${t.noOverflowDense.cases.map((/** @type {any} */ x) => `${x.lights}: ${x.overflowed} (fullest ${x.maxPerCluster})`).join(', ')} | ${yes(t.noOverflowDense.met)} |`);
   if (t.growth.steps.length) L.push(`| frame grows <= 4x per 4x lights from 4,096 (lights reaching a fragment in brackets) | ${t.growth.steps.map((/** @type {any} */ x) => `${x.from} -> ${x.to}: ${f(x.frame, 2)}x (${f(x.reaching, 2)}x)`).join(', ')} | ${yes(t.growth.met)} |`);
   if (t.denseVsPlayCanvas) L.push(`| 16,384 lights no slower than PlayCanvas | ours ${ms(t.denseVsPlayCanvas.oursMs)}, PlayCanvas ${ms(t.denseVsPlayCanvas.playcanvasMs)} (${t.denseVsPlayCanvas.playcanvasLights} lights shaded) | ${yes(t.denseVsPlayCanvas.met)} |`);

@@ -77,7 +77,7 @@ export async function runBench(o) {
       const left = est.slice(gi).reduce((a, b) => a + b, 0) * scale;
       console.log(`[group ${gi + 1}/${groups.length}] ${g.scene}, ${g.lights} lights, eps ${epsName(g.eps)}, ${g.width}x${g.height}: cases ${done + 1}-${done + g.cases.length} of ${total} (~${clock(left)} left)`);
       const batch = Math.max(64, Math.floor(2 ** 25 / (g.width * g.height)));
-      const pageCase = (/** @type {any} */ c) => ({ page: c.page, scene: c.scene, method: c.method, lights: c.lights, width: c.width, height: c.height, eps: c.eps, ...(c.grid || {}), variant: c.variant || null, batch, checkBuckets: plan.checkBuckets });
+      const pageCase = (/** @type {any} */ c) => ({ page: c.page, scene: c.scene, method: c.method, lights: c.lights, width: c.width, height: c.height, eps: c.eps, ...(c.grid || {}), variant: c.variant || null, profile: c.profile || false, batch, checkBuckets: plan.checkBuckets });
       const cfg = {
         reference: g.noReference ? null : pageCase({ ...g, page: 'ours', method: 'reference', grid: { tileSize: 32, slices: 24, capacity: 126, maskFormat: 'auto' } }),
         methods: g.cases.map(pageCase), protocol: plan.protocol, measure: { image: true, counting: true },

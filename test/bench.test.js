@@ -8,7 +8,7 @@ import os from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { describe, expect, it } from 'vitest';
-import { SKIP_ITEMS } from '../bench/plan.mjs';
+import { PASS_SPLIT, SKIP_ITEMS } from '../bench/plan.mjs';
 import { validateResults } from '../bench/record.mjs';
 
 const ROOT = fileURLToPath(new URL('..', import.meta.url));
@@ -34,6 +34,12 @@ describe('bench (tiny run, Chromium)', () => {
         if (c.culling.bucketCheck) expect(c.culling.bucketCheck.mismatchedPixels).toBe(0);
       }
     }
+    // The pass split variant times every pass and the forward draw between gl.finish() brackets,
+    // in any browser: the culling share where there are no timer queries.
+    const split = res.cases.find((/** @type {any} */ c) => c.variant?.name === PASS_SPLIT);
+    expect(split?.gpuMsByPass?.forward).toBeGreaterThan(0);
+    expect(split.gpuMsByPass.compact).toBeGreaterThan(0);
+    expect(split.msMedian).toBeGreaterThan(split.gpuMsByPass.forward);
     // Same falloff, same shading: our three methods give one image, so one error.
     const ours = res.cases.filter((/** @type {any} */ c) => c.scene === 'plaza' && ['gpu-clustered', 'cpu-clustered', 'brute-force'].includes(c.method));
     expect(new Set(ours.map((/** @type {any} */ c) => c.error.maxAbs)).size).toBe(1);
