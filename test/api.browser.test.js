@@ -105,7 +105,7 @@ describe('update()', () => {
     // At most one readback every STATS_EVERY frames (taking it is a round trip to the GPU process,
     // passes/stats.js); fewer where a fence signals late.
     /** @type {number[]} */ const started = [];
-    for (let f = 0; f < 64; f++) {
+    for (let f = 0; f < 240 && started.length < 3; f++) { // (a fence can take hundreds of ms to report here)
       const before = w.calls.get('readPixels') || 0;
       const c = camera({ eye: [1 + f * 0.01, 12, 40], target: [0, 0, 0], aspect: W / H });
       cl.update({ view: c.view, projection: c.projection });
