@@ -13,6 +13,9 @@
 //                                also "lean": true (the leanest forward variant), "prepass": true/false (the depth pre-pass)
 //   --frames N                   timed frames per configuration (default 12)
 //   --counts                     also count lights evaluated / reaching per fragment (slow at high counts)
+//   --calls                      also the wall time of every WebGL call in the timed frames (warm-up included),
+//                                per frame: a call that waits for the GPU process stalls the main thread,
+//                                which no pass timer shows (bench/pages/glCalls.js); use with --cpu
 //   --cpu                        no gl.finish() brackets: frame and CPU ms per frame (update() + draw issued)
 //                                as the benchmark measures them, and GPU timer queries where the browser has them
 //   --min                        each pass's fastest frame instead of the median (a shared, loaded machine;
@@ -23,7 +26,7 @@ import { buildPages, serve } from './serve.mjs';
 
 /** @param {string[]} argv */
 function parseArgs(argv) {
-  const o = { browser: 'chromium', scene: 'plaza', lights: 4096, width: 320, height: 180, eps: /** @type {number | null} */ (1 / 16), frames: 12, counts: false, min: false, cpu: false,
+  const o = { browser: 'chromium', scene: 'plaza', lights: 4096, width: 320, height: 180, eps: /** @type {number | null} */ (1 / 16), frames: 12, counts: false, min: false, cpu: false, calls: false,
     configs: /** @type {{name: string, options: Record<string, any>}[]} */ ([]) };
   for (let i = 0; i < argv.length; i++) {
     const a = argv[i], next = () => argv[++i];
@@ -36,6 +39,7 @@ function parseArgs(argv) {
     else if (a === '--counts') o.counts = true;
     else if (a === '--min') o.min = true;
     else if (a === '--cpu') o.cpu = true;
+    else if (a === '--calls') o.calls = true;
     else if (a === '--config') {
       const s = next(), k = s.indexOf('=');
       o.configs.push({ name: k > 0 ? s.slice(0, k) : s, options: k > 0 ? JSON.parse(s.slice(k + 1)) : {} });
@@ -63,7 +67,7 @@ async function main() {
       prepass: c.options.prepass,
       batch, profile: o.cpu ? false : o.min ? 'min' : true, checkBuckets: false,
     }));
-    const group = { reference: null, methods, protocol: { warmup: 3, frames: o.frames, minFrames: 3, budgetMs: 60_000 }, measure: { image: false, counting: o.counts } };
+    const group = { reference: null, methods, protocol: { warmup: 3, frames: o.frames, minFrames: 3, budgetMs: 60_000 }, measure: { image: false, counting: o.counts, calls: o.calls } };
     console.log(`profile: ${browser.name} ${browser.version}, ${o.scene}, ${o.lights} lights, ${o.width}x${o.height}, ${o.configs.length} configuration(s), ${o.cpu ? 'no brackets (timer queries where available)' : 'gl.finish() around every pass'}`);
     const r = await browser.runGroup(server.url, group, 1_800_000, (s) => { if (/^setup \d+ failed/.test(s)) console.log(`  ${s}`); });
     if (r.failed) throw new Error(r.failed);
@@ -80,6 +84,14 @@ async function main() {
     const width = head.map((h, i) => Math.max(h.length, ...rows.map((row) => String(row[i] ?? '').length)));
     for (const row of [head, ...rows]) console.log(row.map((v, /** @type {number} */ i) => String(v ?? '').padStart(width[i])).join('  '));
     for (const [k, m] of r.methods.entries()) if (m.clusterStats) console.log(`${o.configs[k].name}: clusters ${m.clusterStats.clusters}, non-empty ${m.clusterStats.nonEmpty}, pairs ${m.clusterStats.lightClusterPairs}, max ${m.clusterStats.maxPerCluster}, overflowed ${m.clusterStats.overflowed}`);
+    for (const [k, m] of r.methods.entries()) {
+      if (!m.glCalls) continue;
+      const frames = (m.ms?.length || 0) + (m.warmupFrames || 0);
+      const top = Object.entries(/** @type {Record<string, [number, number]>} */ (m.glCalls)).sort((a, b) => b[1][1] - a[1][1]).slice(0, 12);
+      const total = Object.values(/** @type {Record<string, [number, number]>} */ (m.glCalls)).reduce((a, [, t]) => a + t, 0);
+      console.log(`${o.configs[k].name}: GL calls over ${frames} frames, ${fmt(total / frames)} ms a frame in all; the costliest (calls a frame, ms a frame):`);
+      for (const [name, [n, t]] of top) console.log(`  ${name.padEnd(44)} ${(n / frames).toFixed(1).padStart(8)} ${(t / frames).toFixed(2).padStart(9)}`);
+    }
     if (r.consoleErrors?.length) console.log(`console errors: ${r.consoleErrors.join(' | ')}`);
   } finally {
     await browser.close();

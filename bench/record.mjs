@@ -42,6 +42,7 @@ export function makeRecord(c, r, g) {
     firstFrameMs: r.firstFrameMs ?? null, setupMs: r.setupMs ?? null,
     cpuMsPerFrame: quantile(cpu, 0.5), cpuMsP90: quantile(cpu, 0.9),
     gpuMsByPass: ok ? r.gpuMsByPass ?? null : null,
+    gpuPassFrames: ok ? r.gpuPassFrames ?? null : null, // the timed frames each pass ran in (statistics: every 8th)
     error, errorNote,
     culling: cul ? { evaluatedPerFragment: cul.evaluatedPerFragment, walkedPerFragment: cul.walkedPerFragment ?? null, reachingPerFragment: cul.reachingPerFragment, falsePositiveRatio: cul.falsePositiveRatio, falseNegatives: cul.falseNegatives, fragments: cul.fragments, bucketCheck: cul.bucketCheck } : null,
     cullingNote: cul ? (c.method === 'brute-force' ? 'brute force evaluates every light at every fragment' : null) : engine ? 'not measurable from outside the engine (no access to its per-fragment lists)' : 'not measured',

@@ -99,7 +99,9 @@ function issue12Targets(cases) {
   const split = cases.find((c) => ok(c) && c.method === 'gpu-clustered' && c.variant?.name === PASS_SPLIT && c.scene === 'plaza' && c.lights === 4096 && c.width === 1280);
   const timed = hd?.gpuMsByPass?.forward != null ? hd : split?.gpuMsByPass?.forward != null ? split : null;
   const fwd = timed?.gpuMsByPass?.forward;
-  const passSum = timed === split && split ? Object.entries(split.gpuMsByPass).filter(([k]) => k !== 'forward').reduce((a, [, v]) => a + (v ?? 0), 0) : null;
+  // Each pass's median weighted by the share of frames it ran in (statistics: every 8th frame).
+  const ran = (/** @type {string} */ k) => (split?.gpuPassFrames?.[k] != null && split.gpuPassFrames.forward ? Math.min(1, split.gpuPassFrames[k] / split.gpuPassFrames.forward) : 1);
+  const passSum = timed === split && split ? Object.entries(split.gpuMsByPass).filter(([k]) => k !== 'forward').reduce((a, [k, v]) => a + (v ?? 0) * ran(k), 0) : null;
   const share = !timed || fwd == null ? null : passSum != null ? passSum / timed.msMedian : (timed.msMedian - fwd) / timed.msMedian;
   const dense = [16384, 65536].map((n) => plaza(n)).filter(Boolean).map((c) => ({ lights: c.lights, overflowed: c.clusterStats?.overflowed ?? null, maxPerCluster: c.clusterStats?.maxPerCluster ?? null }));
   const steps = [4096, 16384, 65536].map((n) => plaza(n)).filter(Boolean);

@@ -5,6 +5,7 @@
 // console as "[bench] ..." lines, which the runner prints.
 
 import { createBabylon } from './babylon.js';
+import { callsOf, installCallTimer, timeCalls } from './glCalls.js';
 import { failure, interleave } from './loop.js';
 import { createOurs, renderReference } from './ours.js';
 import { createPlaycanvas } from './playcanvas.js';
@@ -16,7 +17,7 @@ const FACTORIES = { ours: createOurs, babylon: createBabylon, playcanvas: create
 
 /**
  * @param {{reference: any | null, methods: any[], protocol: {warmup: number, frames: number, minFrames: number, budgetMs: number},
- *          measure: {image: boolean, counting: boolean}}} g
+ *          measure: {image: boolean, counting: boolean, calls?: boolean}}} g calls: time every GL call of the timed frames (glCalls.js)
  */
 async function runGroup(g) {
   const log = (/** @type {string} */ s) => console.info(`[bench] ${s}`);
@@ -31,6 +32,7 @@ async function runGroup(g) {
     } catch (e) { reference = failure(e); }
     log(`reference done ${reference.ms ? `${(reference.ms / 1000).toFixed(1)} s` : reference.failed}`);
   }
+  if (g.measure.calls) installCallTimer();
   /** @type {any[]} */ const results = g.methods.map(() => null);
   /** @type {{k: number, m: any}[]} */ const made = [];
   for (const [k, cfg] of g.methods.entries()) {
@@ -38,7 +40,9 @@ async function runGroup(g) {
     try { made.push({ k, m: await FACTORIES[cfg.page](cfg) }); } catch (e) { results[k] = failure(e); }
     log(`setup ${k} ${results[k]?.failed ? `failed ${results[k].failed}` : 'done'}`);
   }
+  timeCalls(!!g.measure.calls);
   const timing = await interleave(made.map((x) => x.m), g.protocol, log);
+  timeCalls(false);
   for (const [j, { k, m }] of made.entries()) {
     log(`measure ${k}`);
     /** @type {any} */ let measured = {};
@@ -46,7 +50,7 @@ async function runGroup(g) {
       try { measured = await m.measure(ref, { image: g.measure.image, counting: g.measure.counting && g.methods[k].page === 'ours' }); } catch (e) { measured = { measureFailed: failure(e).failed }; }
     }
     try { m.dispose(); } catch { /* a failed engine may not dispose cleanly; its context goes with the page */ }
-    results[k] = { ...m.facts, ...timing[j], ...measured };
+    results[k] = { ...m.facts, ...timing[j], ...measured, ...(g.measure.calls ? { glCalls: callsOf(m.context) } : {}) };
     info ||= m.facts.info;
   }
   return { info, reference, methods: results };

@@ -119,7 +119,7 @@ export async function createOurs(cfg) {
   submit(); finish();
   const firstFrameMs = performance.now() - f0;
   return {
-    name: cfg.method, submit, finish, afterFrame,
+    name: cfg.method, submit, finish, afterFrame, context: gl,
     facts: { info: rendererInfo(gl), maskFormat: cl.maskFormat, grid: cl.info.grid, memory: cl.info.memory, capacity: cl.capacity, setupMs, firstFrameMs, shaderVariant: renderer.variant },
     /**
      * After the timed frames: GPU times, list statistics, culling counts, image error.
@@ -135,6 +135,8 @@ export async function createOurs(cfg) {
       if (forward.available) {
         res.gpuMsByPass = { forward: stat(forward.samples) };
         if (!brute) for (const [k, v] of Object.entries(passes)) res.gpuMsByPass[k] = stat(v);
+        // The frames each pass ran in (the statistics run every 8th frame only: passes/stats.js)
+        if (!brute) res.gpuPassFrames = { forward: forward.samples.length, ...Object.fromEntries(Object.entries(passes).map(([k, v]) => [k, v.length])) };
       }
       update(camera, cam.viewProj); // the measurements are of the unmoved camera, as the reference is
       res.clusterStats = brute ? null : (await cl.readClusters()).stats;
