@@ -65,11 +65,7 @@ describe('update()', () => {
   });
 
   test('depthPrepass() issues no sync call either: no depth state read back, no isTexture', () => {
-    const { gl: raw } = makeContext(W, H);
-    const w = countingContext(raw);
-    const cl = createClusteredLighting(w.gl, { maxLights: 1024, ...FIXED });
-    cl.setLights(plazaLights(1024));
-    cl.resize(W, H);
+    const { raw, w, cl } = countedSetup(1024, FIXED);
     const r = createSceneRenderer(raw, cl, plazaMesh());
     cl.update({ ...CAM, depth: cl.depthPrepass(r.drawDepth(cam.viewProj)) }); // the first makes its depth texture
     w.reset();
@@ -231,12 +227,15 @@ describe('update()', () => {
     gl.activeTexture(gl.TEXTURE3);
     cl.resize(W, H);
     cl.update(CAM);
+    /** The state given back: all of it ('all'), or all but the three values that cost a GPU round trip to read, which come back as the GL defaults. @param {ReturnType<typeof read>} got */
+    const expectGivenBack = (got) => {
+      if (preserveState === 'bindings') {
+        expect({ ...got, src: before.src, eq: before.eq, mask: before.mask }).toEqual(before);
+        expect([got.src, got.eq, got.mask]).toEqual([gl.ONE, gl.FUNC_ADD, [true, true, true, true]]);
+      } else expect(got).toEqual(before);
+    };
     const after = read();
-    if (preserveState === 'bindings') {
-      // the three values that cost a GPU round trip to read come back as the GL defaults
-      expect({ ...after, src: before.src, eq: before.eq, mask: before.mask }).toEqual(before);
-      expect([after.src, after.eq, after.mask]).toEqual([gl.ONE, gl.FUNC_ADD, [true, true, true, true]]);
-    } else expect(after).toEqual(before);
+    expectGivenBack(after);
     expect(readDepth()).toEqual(depthBefore); // update() draws no depth
     // depthPrepass(): the same, and the depth state, also a round trip to read, is left as the
     // pre-pass drew with it ('bindings') or given back ('all')
@@ -246,15 +245,8 @@ describe('update()', () => {
       gl.activeTexture(gl.TEXTURE3);
       const depth = cl.depthPrepass((g) => g.drawArrays(g.TRIANGLES, 0, 3), { reversed });
       cl.update({ ...CAM, depth });
-      const got = read();
-      if (preserveState === 'bindings') {
-        expect({ ...got, src: before.src, eq: before.eq, mask: before.mask }).toEqual(before);
-        expect([got.src, got.eq, got.mask]).toEqual([gl.ONE, gl.FUNC_ADD, [true, true, true, true]]);
-        expect(readDepth()).toEqual(reversed ? [gl.GREATER, 0, true] : [gl.LESS, 1, true]);
-      } else {
-        expect(got).toEqual(before);
-        expect(readDepth()).toEqual(depthBefore);
-      }
+      expectGivenBack(read());
+      expect(readDepth()).toEqual(preserveState === 'all' ? depthBefore : reversed ? [gl.GREATER, 0, true] : [gl.LESS, 1, true]);
     }
     expect(after.textures.every((t) => t === tex)).toBe(true);
     expect(gl.getError()).toBe(gl.NO_ERROR);
