@@ -16,6 +16,8 @@
 //   --calls                      also the wall time of every WebGL call in the timed frames (warm-up included),
 //                                per frame: a call that waits for the GPU process stalls the main thread,
 //                                which no pass timer shows (bench/pages/glCalls.js); use with --cpu
+//   --peer NAME                  also a peer in the same page, interleaved (repeatable): babylon, playcanvas,
+//                                playcanvas-isq, three, brute-force; its frame and CPU ms only (no pass split)
 //   --cpu                        no gl.finish() brackets: frame and CPU ms per frame (update() + draw issued)
 //                                as the benchmark measures them, and GPU timer queries where the browser has them
 //   --min                        each pass's fastest frame instead of the median (a shared, loaded machine;
@@ -24,9 +26,12 @@
 import { launch } from './browser.mjs';
 import { buildPages, serve } from './serve.mjs';
 
+/** Methods --peer may add (bench/plan.mjs's engines and brute force). */
+const PEERS = ['babylon', 'playcanvas', 'playcanvas-isq', 'three', 'brute-force'];
+
 /** @param {string[]} argv */
 function parseArgs(argv) {
-  const o = { browser: 'chromium', scene: 'plaza', lights: 4096, width: 320, height: 180, eps: /** @type {number | null} */ (1 / 16), frames: 12, counts: false, min: false, cpu: false, calls: false,
+  const o = { browser: 'chromium', scene: 'plaza', lights: 4096, width: 320, height: 180, eps: /** @type {number | null} */ (1 / 16), frames: 12, counts: false, min: false, cpu: false, calls: false, peers: /** @type {string[]} */ ([]),
     configs: /** @type {{name: string, options: Record<string, any>}[]} */ ([]) };
   for (let i = 0; i < argv.length; i++) {
     const a = argv[i], next = () => argv[++i];
@@ -40,6 +45,11 @@ function parseArgs(argv) {
     else if (a === '--min') o.min = true;
     else if (a === '--cpu') o.cpu = true;
     else if (a === '--calls') o.calls = true;
+    else if (a === '--peer') {
+      const e = next();
+      if (!PEERS.includes(e)) throw new Error(`--peer ${e}: not a peer; one of ${PEERS.join(', ')}`);
+      o.peers.push(e);
+    }
     else if (a === '--config') {
       const s = next(), k = s.indexOf('=');
       o.configs.push({ name: k > 0 ? s.slice(0, k) : s, options: k > 0 ? JSON.parse(s.slice(k + 1)) : {} });
@@ -67,6 +77,12 @@ async function main() {
       prepass: c.options.prepass,
       batch, profile: o.cpu ? false : o.min ? 'min' : true, checkBuckets: false,
     }));
+    // Peers in the same page, interleaved with our configurations as in the benchmark (never bracketed).
+    for (const e of o.peers) {
+      methods.push(/** @type {any} */ ({ page: e === 'brute-force' ? 'ours' : e === 'playcanvas-isq' ? 'playcanvas' : e, scene: o.scene, method: e,
+        lights: o.lights, width: o.width, height: o.height, eps: o.eps, variant: null, profile: false, batch, checkBuckets: false }));
+      o.configs.push({ name: e, options: {} });
+    }
     const group = { reference: null, methods, protocol: { warmup: 3, frames: o.frames, minFrames: 3, budgetMs: 60_000 }, measure: { image: false, counting: o.counts, calls: o.calls } };
     console.log(`profile: ${browser.name} ${browser.version}, ${o.scene}, ${o.lights} lights, ${o.width}x${o.height}, ${o.configs.length} configuration(s), ${o.cpu ? 'no brackets (timer queries where available)' : 'gl.finish() around every pass'}`);
     const r = await browser.runGroup(server.url, group, 1_800_000, (s) => { if (/^setup \d+ failed/.test(s)) console.log(`  ${s}`); });

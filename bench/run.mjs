@@ -29,7 +29,7 @@ function parseArgs(argv) {
     else if (a === '--lib') o.lib = argv[++i];
     else if (a === '--only') o.only = argv[++i];
     else if (a === '--merge') o.merge = true;
-    else if (a === '--help' || a === '-h') { console.log('usage: node bench/run.mjs [--quick | --tiny] [--browser chromium|firefox] [--out DIR] [--lib REV] [--only TAG] [--merge]\n  --lib REV: measure the library (src, passes, gl, glsl, scenes) of commit REV instead of the working tree\n  --only TAG: only the groups of that tag (lights, lowres, eps, boxes, grid, skip, hd, three-state, tiny)\n  --merge: put this run\'s groups into the existing latest.json of --out (replacing groups of the same key), recorded under merged[]'); process.exit(0); }
+    else if (a === '--help' || a === '-h') { console.log('usage: node bench/run.mjs [--quick | --tiny] [--browser chromium|firefox] [--out DIR] [--lib REV] [--only TAG] [--merge]\n  --lib REV: measure the library (src, passes, gl, glsl, scenes) of commit REV instead of the working tree\n  --only TAG: only the groups of that tag (lights, lowres, eps, boxes, grid, skip, hd, three-state, tiny) or whose key starts with it (e.g. lights/plaza/256/)\n  --merge: put this run\'s groups into the existing latest.json of --out (replacing groups of the same key), recorded under merged[]'); process.exit(0); }
     else throw new Error(`unknown argument ${a} (try --help)`);
   }
   return o;
@@ -46,14 +46,24 @@ function commit() {
 }
 
 /**
+ * --only: the groups of a tag, or those whose key starts with the given text (one light count,
+ * say: "lights/plaza/256/"), so that one group can be re-run on its own.
+ * @template {{tag: string, key: string}} G @param {G[]} groups @param {string} only @param {string} mode
+ */
+export function selectGroups(groups, only, mode) {
+  const kept = groups.filter((g) => g.tag === only || g.key.startsWith(only));
+  if (!kept.length) throw new Error(`--only ${only}: no group of the ${mode} plan has that tag or a key starting with it (keys look like ${groups[0]?.key})`);
+  return kept;
+}
+
+/**
  * Run a plan; returns the result object (also written to o.out).
  * @param {ReturnType<typeof parseArgs>} o
  */
 export async function runBench(o) {
   const t0 = Date.now(), started = commit(); // HEAD may move while a long run goes on
   const plan = makePlan(o.mode, o.browser);
-  if (o.only) plan.groups = plan.groups.filter((/** @type {any} */ g) => g.tag === o.only);
-  if (!plan.groups.length) throw new Error(`--only ${o.only}: no group of the ${o.mode} plan has that tag`);
+  if (o.only) plan.groups = selectGroups(plan.groups, o.only, o.mode);
   Object.assign(ENGINE_VERSIONS, { babylon: `@babylonjs/core ${pkgVersion('@babylonjs/core')}`, playcanvas: `playcanvas ${pkgVersion('playcanvas')}`, 'playcanvas-isq': `playcanvas ${pkgVersion('playcanvas')} (LIGHTFALLOFF_INVERSESQUARED)`, three: `three ${pkgVersion('three')}`, 'three-ours': `three.js ${pkgVersion('three')} + ours (webgl-clustered-lights/three)` });
   let id = 0;
   for (const g of plan.groups) for (const c of g.cases) Object.assign(c, { id: id++, groupKey: g.key });

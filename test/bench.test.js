@@ -8,7 +8,9 @@ import os from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { describe, expect, it } from 'vitest';
-import { PASS_SPLIT, SKIP_ITEMS } from '../bench/plan.mjs';
+import { makePlan, PASS_SPLIT, SKIP_ITEMS } from '../bench/plan.mjs';
+import { parseArgs as profileArgs } from '../bench/profile.mjs';
+import { selectGroups } from '../bench/run.mjs';
 import { validateResults } from '../bench/record.mjs';
 
 const ROOT = fileURLToPath(new URL('..', import.meta.url));
@@ -54,4 +56,19 @@ describe('bench (tiny run, Chromium)', () => {
     expect(fs.readFileSync(path.join(out, 'latest.md'), 'utf8')).toMatch(/Skip what a scene[\s\S]*\| scene \| lights \|/);
     fs.rmSync(out, { recursive: true, force: true });
   }, 300_000);
+});
+
+describe('bench command lines', () => {
+  it('--only takes a tag or the start of a group key, and names what it could not find', () => {
+    const groups = makePlan('full', 'chromium').groups;
+    expect(selectGroups(groups, 'hd', 'full').map((g) => g.key)).toEqual(['hd/plaza/4096/0.0625/1280x720']);
+    expect(selectGroups(groups, 'lights/plaza/256/', 'full').map((g) => g.key)).toEqual(['lights/plaza/256/0.0625/320x180']);
+    expect(selectGroups(groups, 'lights', 'full').length).toBeGreaterThan(4);
+    expect(() => selectGroups(groups, 'lights/plaza/257/', 'full')).toThrow(/--only lights\/plaza\/257\/: no group .* \(keys look like lights\/plaza\/256\//);
+  });
+  it('profile --peer adds a peer of the benchmark and rejects anything else by name', () => {
+    expect(profileArgs(['--peer', 'playcanvas', '--peer', 'brute-force']).peers).toEqual(['playcanvas', 'brute-force']);
+    expect(profileArgs([]).peers).toEqual([]);
+    expect(() => profileArgs(['--peer', 'unity'])).toThrow(/--peer unity: not a peer; one of babylon, playcanvas, playcanvas-isq, three, brute-force/);
+  });
 });
