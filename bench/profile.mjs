@@ -10,7 +10,9 @@
 //   --browser chromium|firefox   (default chromium)
 //   --scene plaza|street|indoor  --lights N  --size WxH  --eps E (range = sqrt(1/E); default the scene's)
 //   --config NAME=JSON           library options of one configuration (repeatable; default: the defaults);
-//                                also "lean": true (the leanest forward variant), "prepass": true/false (the depth pre-pass)
+//                                also "lean": true (the leanest forward variant), "prepass": true/false (the depth pre-pass),
+//                                "order": "spatial" (the scene's lights re-indexed along a Z-order curve: what an
+//                                application gains by indexing its lights in spatial order; "scene", the default, keeps theirs)
 //   --frames N                   timed frames per configuration (default 12)
 //   --counts                     also count lights evaluated / reaching per fragment (slow at high counts)
 //   --calls                      also the wall time of every WebGL call in the timed frames (warm-up included),
@@ -28,6 +30,11 @@ import { buildPages, serve } from './serve.mjs';
 
 /** Methods --peer may add (bench/plan.mjs's engines and brute force). */
 const PEERS = ['babylon', 'playcanvas', 'playcanvas-isq', 'three', 'brute-force'];
+
+/** Light orders a configuration may ask for (bench/pages/scene.js spatialOrder). */
+const ORDERS = ['scene', 'spatial'];
+/** Configuration keys the bench page takes; the others go to the library (which rejects unknown ones). */
+const PAGE_KEYS = ['lean', 'prepass', 'order'];
 
 /** @param {string[]} argv */
 function parseArgs(argv) {
@@ -52,7 +59,9 @@ function parseArgs(argv) {
     }
     else if (a === '--config') {
       const s = next(), k = s.indexOf('=');
-      o.configs.push({ name: k > 0 ? s.slice(0, k) : s, options: k > 0 ? JSON.parse(s.slice(k + 1)) : {} });
+      const c = { name: k > 0 ? s.slice(0, k) : s, options: k > 0 ? JSON.parse(s.slice(k + 1)) : {} };
+      if (c.options.order !== undefined && !ORDERS.includes(c.options.order)) throw new Error(`--config ${c.name}: order=${JSON.stringify(c.options.order)}, must be one of ${ORDERS.join(', ')}`);
+      o.configs.push(c);
     } else throw new Error(`unknown argument ${a} (see the top of bench/profile.mjs)`);
   }
   if (!o.configs.length) o.configs.push({ name: 'defaults', options: {} });
@@ -73,8 +82,8 @@ async function main() {
     const methods = o.configs.map((c) => ({
       page: 'ours', scene: o.scene, method: 'gpu-clustered', lights: o.lights, width: o.width, height: o.height, eps: o.eps,
       tileSize: undefined, slices: undefined, sliceNear: undefined, capacity: undefined, maskFormat: 'auto',
-      variant: c.options.lean ? { name: 'lean', lean: true } : null, options: Object.fromEntries(Object.entries(c.options).filter(([k]) => k !== 'lean' && k !== 'prepass')),
-      prepass: c.options.prepass,
+      variant: c.options.lean ? { name: 'lean', lean: true } : null, options: Object.fromEntries(Object.entries(c.options).filter(([k]) => !PAGE_KEYS.includes(k))),
+      prepass: c.options.prepass, order: c.options.order,
       batch, profile: o.cpu ? false : o.min ? 'min' : true, checkBuckets: false,
     }));
     // Peers in the same page, interleaved with our configurations as in the benchmark (never bracketed).

@@ -11,6 +11,8 @@ import { describe, expect, it } from 'vitest';
 import { makePlan, PASS_SPLIT, SKIP_ITEMS } from '../bench/plan.mjs';
 import { parseArgs as profileArgs } from '../bench/profile.mjs';
 import { selectGroups } from '../bench/run.mjs';
+import { spatialOrder } from '../bench/pages/scene.js';
+import { plazaLights } from '../scenes/plaza.js';
 import { validateResults } from '../bench/record.mjs';
 
 const ROOT = fileURLToPath(new URL('..', import.meta.url));
@@ -70,5 +72,21 @@ describe('bench command lines', () => {
     expect(profileArgs(['--peer', 'playcanvas', '--peer', 'brute-force']).peers).toEqual(['playcanvas', 'brute-force']);
     expect(profileArgs([]).peers).toEqual([]);
     expect(() => profileArgs(['--peer', 'unity'])).toThrow(/--peer unity: not a peer; one of babylon, playcanvas, playcanvas-isq, three, brute-force/);
+  });
+  it('profile --config takes "order": "spatial" or "scene" and rejects anything else by name', () => {
+    const o = profileArgs(['--config', 'a={"order":"spatial","prepass":true}', '--config', 'b={"order":"scene"}']);
+    expect(o.configs.map((c) => c.options.order)).toEqual(['spatial', 'scene']);
+    expect(() => profileArgs(['--config', 'c={"order":"morton"}'])).toThrow(/--config c: order="morton", must be one of scene, spatial/);
+  });
+  it('spatialOrder re-indexes the same lights, neighbours in space near in index', () => {
+    const lights = plazaLights(4096);
+    const sorted = spatialOrder(lights);
+    expect(sorted).toHaveLength(lights.length);
+    expect(new Set(sorted)).toEqual(new Set(lights)); // a permutation: every light once, none changed
+    // Mean distance between consecutive lights: the plaza's own order jumps across it (about half
+    // its 100 m side); along the curve, the spacing of 4,096 lights over 100 x 100 m is ~1.6 m.
+    const step = (/** @type {typeof lights} */ a) => a.slice(1).reduce((s, l, i) => s + Math.hypot(l.position[0] - a[i].position[0], l.position[2] - a[i].position[2]), 0) / (a.length - 1);
+    expect(step(lights)).toBeGreaterThan(40);
+    expect(step(sorted)).toBeLessThan(4);
   });
 });

@@ -8,7 +8,7 @@ import { createGpuTimer, median } from './gpuTimer.js';
 import { imageError } from './imageError.js';
 import { makeCanvas, readOnePixel, rendererInfo } from './loop.js';
 import { createProbes } from './probes.js';
-import { cameraMatrices, sceneDef } from './scene.js';
+import { cameraMatrices, sceneDef, spatialOrder } from './scene.js';
 
 /**
  * @typedef {object} OursCase
@@ -22,6 +22,7 @@ import { cameraMatrices, sceneDef } from './scene.js';
  * @property {number} batch lights per draw in the measurement passes
  * @property {boolean} [checkBuckets] also count reaching lights by a loop over all lights and compare
  * @property {Record<string, any>} [options] library options that override the grid's (bench/profile.mjs experiments)
+ * @property {'scene' | 'spatial'} [order] the lights' indices: the scene's, or re-indexed in spatial order (scene.js spatialOrder; bench/profile.mjs)
  * @property {boolean | 'only'} [prepass] run the module's depth pre-pass and give update() its depth (default: when the variant or options ask for depth culling)
  * @property {boolean | 'min'} [profile] time every pass and the forward draw between full syncs (any browser; perturbing);
  *   'min': report each pass's fastest frame instead of the median
@@ -40,7 +41,7 @@ function build(cfg) {
     // what the case does not set stays the library's default (undefined options take the defaults)
     depthCulling: v.depthCulling, occupancy: v.occupancy, lodPixels: v.lodPixels, ...(cfg.options || {}),
   });
-  cl.setLights(def.lights);
+  cl.setLights(cfg.order === 'spatial' ? spatialOrder(def.lights) : def.lights);
   cl.resize(cfg.width, cfg.height);
   const cam = cameraMatrices(def.camera, cfg.width / cfg.height);
   // The timed frames alternate with a camera 1 mm higher (a sub-pixel move): the library skips

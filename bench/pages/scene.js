@@ -14,6 +14,27 @@ export const PLAZA_EPS = 1 / 16;
 export const STREET_CAMERA = Object.freeze({ ...PLAZA_CAMERA, eye: [0.3, 1.6, 48], target: [0.3, 1.2, 0] });
 
 /**
+ * The same lights re-indexed in spatial order (a Z-order curve over x and z, 1,024 cells a side
+ * over their extent): neighbours in space become neighbours in index, so a cluster's lights sit in
+ * few mask words. A measurement of what an application gains by indexing its lights that way
+ * (`npm run profile -- --config 'name={"order":"spatial"}'`); the benchmark's scenes keep their
+ * own order.
+ * @template {{position: ArrayLike<number>}} L @param {L[]} lights @returns {L[]}
+ */
+export function spatialOrder(lights) {
+  let x0 = Infinity, x1 = -Infinity, z0 = Infinity, z1 = -Infinity;
+  for (const l of lights) { x0 = Math.min(x0, l.position[0]); x1 = Math.max(x1, l.position[0]); z0 = Math.min(z0, l.position[2]); z1 = Math.max(z1, l.position[2]); }
+  const cell = (/** @type {number} */ v, /** @type {number} */ lo, /** @type {number} */ hi) => Math.min(1023, Math.floor((1024 * (v - lo)) / Math.max(hi - lo, 1e-9)));
+  const key = (/** @type {L} */ l) => {
+    const x = cell(l.position[0], x0, x1), z = cell(l.position[2], z0, z1);
+    let k = 0;
+    for (let b = 9; b >= 0; b--) k = k * 4 + ((x >> b) & 1) * 2 + ((z >> b) & 1);
+    return k;
+  };
+  return lights.map((l, i) => ({ l, k: key(l), i })).sort((a, b) => a.k - b.k || a.i - b.i).map((e) => e.l);
+}
+
+/**
  * Lights, mesh, camera and material of one benchmark scene ('street' is the plaza from STREET_CAMERA;
  * 'boxes-N' the random box scene of seed N, with its own ranges).
  * @param {string} name
