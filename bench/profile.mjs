@@ -11,8 +11,9 @@
 //   --scene plaza|street|indoor  --lights N  --size WxH  --eps E (range = sqrt(1/E); default the scene's)
 //   --config NAME=JSON           library options of one configuration (repeatable; default: the defaults);
 //                                also "lean": true (the leanest forward variant), "prepass": true/false (the depth pre-pass),
-//                                "order": "spatial" (the scene's lights re-indexed along a Z-order curve: what an
-//                                application gains by indexing its lights in spatial order; "scene", the default, keeps theirs)
+//                                "order": "spatial" (the scene's lights re-indexed along a Z-order curve, as an application
+//                                would: beside "lightOrder": "given" it shows what the module's own spatial order
+//                                gives; "scene", the default, keeps the scene's indices)
 //   --frames N                   timed frames per configuration (default 12)
 //   --counts                     also count lights evaluated / reaching per fragment (slow at high counts)
 //   --calls                      also the wall time of every WebGL call in the timed frames (warm-up included),

@@ -4,10 +4,12 @@
 // cluster has no list, see below, loops over every light instead: exact, slower).
 // Functions:
 //   vec3 clShade(ClSurface s)      lights of this fragment's cluster (GPU-made lists)
-//   vec3 clShadeAll(ClSurface s)   every light, in index order (the brute-force reference)
+//   vec3 clShadeAll(ClSurface s)   every light, in store order (the brute-force reference)
 //   vec3 clShadeAllPhysical(ClSurface s)  every light, inverse-square, no range (the physical reference)
 //   ClCursor clBegin(vec2 fragCoord, vec3 position); bool clNext(inout ClCursor c)
-//                                  walk the cluster's light indices yourself (c.light)
+//                                  walk the cluster's lights yourself (c.light: the light's place
+//                                  in the store, for clFetchLight; the application's index only
+//                                  with lightOrder 'given': src/lightStore.js)
 //   vec3 clShadeLightIndex(ClSurface s, int i)   light i at s; ClShading clPrepare(ClSurface s) and
 //   vec3 clShadeIndexAt(ClShading p, int i)      the same with the per-surface terms computed once
 // A fragment walks its cluster's record, skipping (unfetched) every light whose depths miss the
@@ -31,7 +33,7 @@
 uniform highp usampler2DArray clRecords;
 
 struct ClCursor {
-  int light;      // current light index (valid after clNext returned true)
+  int light;      // current light's place in the store (valid after clNext returned true)
   int count;      // lights in the cluster (may exceed the capacity, clCapacity())
   bool overflow;  // walking the masks instead of the record (overflow, or no list for this depth)
   ivec2 record;   // the record's texel

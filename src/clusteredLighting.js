@@ -54,12 +54,13 @@ export function createClusteredLighting(gl, options) {
   const tracker = createTracker(gl);
   const uniforms = emptyFrameUniforms();
   /** @type {ReturnType<typeof createPipeline>} */ let pipe;
-  const store = createLightStore(gl, tracker, maxLights);
+  const store = createLightStore(gl, tracker, maxLights, o.lightOrder);
   const lights = createLightSource(gl, store, maxLights);
   const prepass = createDepthPrepass(gl, tracker);
   /** @type {unknown} */ let restoreError = null;
   /** @type {import('../passes/layout.js').Layout | null} */ let layout = null;
   let size = [0, 0], disposed = false, frames = 0, lastCount = 0;
+  /** @type {Int32Array | null} */ let lastOrder = null; // the slot -> index order of the last update()'s lights
   /** @type {import('./reference/grid.js').Grid | null} */ let grid = null;
   /** @type {Uint32Array | null} */ let cpuRecordWords = null; // the last frame's records in 'cpu' mode
   // "Nothing changed, nothing done": the key of the last frame that ran the passes, and whether
@@ -149,7 +150,7 @@ export function createClusteredLighting(gl, options) {
   });
   const lightSide = createLightSide(store, lights, { maxLights, culling: () => culling, alive, lost });
   const shaders = createShaderSide(gl, { pipe: () => pipe, lights, uniforms, depthCulling: depthCulling !== 'off', features: () => features, alive, framed });
-  const readback = debugReadback(gl, tracker, () => ({ pipe, grid, layout, capacity: grids.capacity, culling, depthCulling: depthCulling !== 'off', frame: frames, lightCount: lastCount, cpuRecordWords }), alive);
+  const readback = debugReadback(gl, tracker, () => ({ pipe, grid, layout, capacity: grids.capacity, culling, depthCulling: depthCulling !== 'off', frame: frames, lightCount: lastCount, order: lastOrder, cpuRecordWords }), alive);
 
   const api = {
     /** Mask format in use after the self-test: 'float' or 'rgba8'. */
@@ -236,6 +237,7 @@ export function createClusteredLighting(gl, options) {
       features = p.features;
       grid = p.grid;
       lastCount = count;
+      lastOrder = lights.order;
       frames++;
       // GPU-resident lights and a depth texture may have changed without us knowing: they always run.
       if (!stale && !lights.changed && !p.frame.depth && sameKey(lastKey, p.key)) {

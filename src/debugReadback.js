@@ -15,8 +15,22 @@ import { decodeBounds, decodeRecords, decodeTiles, readBufferAsync, readRecordsA
  * @property {boolean} depthCulling
  * @property {number} frame
  * @property {number} lightCount
+ * @property {Int32Array | null} order the light in each slot below its length (slot -> index), or null: slot = index
  * @property {Uint32Array | null} cpuRecordWords
  */
+
+/**
+ * The records hold slots (src/lightStore.js): turn each list into the lights' indices, ascending,
+ * each entry's parts mask moved with it.
+ * @param {number[][]} lists @param {number[][]} parts @param {Int32Array} order slot -> index below its length
+ */
+function toIndices(lists, parts, order) {
+  lists.forEach((list, c) => {
+    const pairs = list.map((slot, k) => [slot < order.length ? order[slot] : slot, parts[c][k]]).sort((a, b) => a[0] - b[0]);
+    lists[c] = pairs.map((e) => e[0]);
+    parts[c] = pairs.map((e) => e[1]);
+  });
+}
 
 /**
  * The readback methods of the public object.
@@ -53,7 +67,9 @@ export function debugReadback(gl, tracker, state, alive) {
         : s.lightCount === 0 ? new Uint32Array(layout.clusters * layout.recordLayers * 4)
           : await readRecordsAsync(gl, tracker, /** @type {WebGLTexture} */ (s.pipe.records), layout);
       const used = tiles ? { tiles: layout.tiles, n: (/** @type {number} */ t) => tiles[t].n } : undefined;
-      return { ...decodeRecords(words, layout.clusters, layout.recordLayers, s.capacity, used), grid: g, frame: s.frame, lightCount: s.lightCount, tiles };
+      const rec = decodeRecords(words, layout.clusters, layout.recordLayers, s.capacity, used);
+      if (s.order) toIndices(rec.lists, rec.parts, s.order);
+      return { ...rec, grid: g, frame: s.frame, lightCount: s.lightCount, tiles };
     },
 
     /**
@@ -65,7 +81,12 @@ export function debugReadback(gl, tracker, state, alive) {
       const s = current('readBounds');
       if (s.culling === 'cpu') throw new StateError('readBounds: culling is "cpu", the bounds pass did not run');
       if (s.lightCount === 0) return [];
-      return decodeBounds(await readBufferAsync(gl, tracker, s.pipe.boundsBuffer, s.lightCount * BOUNDS_FLOATS * 4), s.lightCount);
+      const bySlot = decodeBounds(await readBufferAsync(gl, tracker, s.pipe.boundsBuffer, s.lightCount * BOUNDS_FLOATS * 4), s.lightCount);
+      const order = s.order;
+      if (!order) return bySlot;
+      const byIndex = new Array(bySlot.length);
+      bySlot.forEach((b, slot) => { byIndex[slot < order.length ? order[slot] : slot] = b; });
+      return byIndex;
     },
 
     /**

@@ -37,8 +37,8 @@ export function createLightSide(store, lights, s) {
      */
     setLights(list, start = 0) {
       alive();
-      store.set(start, list);
-      if (start === 0) store.setCount(list.length);
+      if (start === 0) store.replace(list);
+      else store.set(start, list);
     },
 
     /** The light at index i as it was set (a copy), or null if none was. @param {number} i @returns {import('./lights.js').LightSpec | null} */
@@ -69,8 +69,20 @@ export function createLightSide(store, lights, s) {
     /** The origin subtracted from light positions (a copy); see setOrigin(). @returns {[number, number, number]} */
     get origin() { alive(); return [...store.origin]; },
 
-    /** The packed CPU copy of the store (LIGHT_FLOATS floats per light), for references and tests. */
-    get packedLights() { alive(); return store.data; },
+    /** The packed lights (LIGHT_FLOATS floats per light) in index order, a copy: for references and tests. */
+    get packedLights() { alive(); return store.packedInIndexOrder(); },
+    /**
+     * Your index of the light in each place 0..lightCount-1 of the GPU's store (a copy): what the
+     * chunk's light indices (ClCursor.light, clFetchLight, clShadeLightIndex) mean. Identity
+     * with lightOrder 'given' or GPU lights.
+     * @returns {Int32Array}
+     */
+    get lightSlots() {
+      alive();
+      const n = lights.count, order = lights.order, out = new Int32Array(n);
+      for (let s = 0; s < n; s++) out[s] = order && s < order.length ? order[s] : s;
+      return out;
+    },
   };
   return side;
 }

@@ -64,6 +64,8 @@ export function createLightSource(gl, store, maxLights) {
     get gpu() { return gpu; },
     /** Lights 0..count-1 are shaded. */
     get count() { return gpu ? gpu.count : store.count; },
+    /** The store's slot -> index order (lightStore.js), or null where slot = index (GPU lights: always). */
+    get order() { return gpu ? null : store.order; },
     /** Might any light be a spot? (Unknown for GPU lights: yes.) */
     get spots() { return gpu ? true : store.hasSpots(); },
     /** Could the lights differ from the last frame's? GPU lights may move without our knowing. */

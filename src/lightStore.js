@@ -2,16 +2,24 @@
 // the passes read. Only changed lights are uploaded: each texture row remembers the span of
 // lights changed since the last upload, and a frame with no change uploads nothing and costs
 // one comparison.
+// With lightOrder 'spatial' the texture's slots follow the lights' positions (src/lightOrder.js):
+// slots 0..count-1 always hold exactly the lights 0..count-1, in Z-order over those that were
+// sorted (sortedN) and in index order after them; every other light sits in the slot of its index.
+// A light keeps its slot when it changes (setLight), so only changed lights are uploaded; the
+// order is made again when the lights are replaced (setLights from 0), when the count shrinks
+// (the lights dropped must leave slots 0..count-1) and when more than a quarter of the counted
+// lights were added after the last sort.
 
 import * as check from './check.js';
 import { LIGHT_FIELD, LIGHT_FLOATS, LIGHT_TEXELS, LIGHTS_PER_ROW, SPOT_TEST } from '../passes/layout.js';
+import { zOrder } from './lightOrder.js';
 import { checkLight, packLight } from './lights.js';
 
 /**
  * @param {WebGL2RenderingContext} gl @param {import('../gl/tracker.js').Tracker} tracker
- * @param {number} maxLights
+ * @param {number} maxLights @param {'spatial' | 'given'} [lightOrder] the slots' order ('given': slot = index)
  */
-export function createLightStore(gl, tracker, maxLights) {
+export function createLightStore(gl, tracker, maxLights, lightOrder = 'spatial') {
   const rows = Math.ceil(maxLights / LIGHTS_PER_ROW);
   const data = new Float32Array(rows * LIGHTS_PER_ROW * LIGHT_FLOATS);
   /** @type {(ReturnType<typeof checkLight> | null)[]} */
@@ -19,6 +27,11 @@ export function createLightStore(gl, tracker, maxLights) {
   const lo = new Int32Array(rows).fill(LIGHTS_PER_ROW), hi = new Int32Array(rows).fill(-1);
   let dirtyRows = 0;
   let count = 0;
+  // slotOf[i]: the slot of light i; lightAt[s]: the light in slot s (inverse permutations)
+  const slotOf = new Int32Array(maxLights), lightAt = new Int32Array(maxLights);
+  for (let i = 0; i < maxLights; i++) slotOf[i] = lightAt[i] = i;
+  let sortedN = 0; // lights 0..sortedN-1 fill slots 0..sortedN-1 in Z-order; every later light is in its own slot
+  /** @type {Int32Array | null} */ let sorted = null; // the last sort's slot -> index (never changed: frames keep it)
   let version = 0; // bumps on every write: keys caches of facts about the lights
   /** @type {{version: number, count: number, spots: boolean}} */ let spotCache = { version: -1, count: -1, spots: true };
   /** @type {[number, number, number]} */
@@ -37,6 +50,25 @@ export function createLightStore(gl, tracker, maxLights) {
   function markAll() {
     version++;
     lo.fill(0); hi.fill(LIGHTS_PER_ROW - 1); dirtyRows = rows;
+  }
+
+  /**
+   * Lights 0..n-1 into slots 0..n-1 in Z-order, every later light into the slot of its index; the
+   * packed copy follows, and all of it is uploaded at the next update(). ('given': nothing to do.)
+   * @param {number} n
+   */
+  function sortSlots(n) {
+    if (lightOrder !== 'spatial' || (n === 0 && sortedN === 0)) return; // slot = index already
+    const before = data.slice(), was = slotOf.slice();
+    const z = zOrder(n, (i) => specs[i]?.position ?? null);
+    for (let s = 0; s < n; s++) { lightAt[s] = z[s]; slotOf[z[s]] = s; }
+    for (let i = n; i < maxLights; i++) { lightAt[i] = i; slotOf[i] = i; }
+    for (let i = 0; i < maxLights; i++) {
+      if (was[i] !== slotOf[i]) data.set(before.subarray(was[i] * LIGHT_FLOATS, (was[i] + 1) * LIGHT_FLOATS), slotOf[i] * LIGHT_FLOATS);
+    }
+    sortedN = n;
+    sorted = n > 0 ? z : null;
+    markAll();
   }
 
   /** @param {number} i */
@@ -69,6 +101,21 @@ export function createLightStore(gl, tracker, maxLights) {
     /** @param {number} n */
     setCount(n) {
       count = check.int('lightCount', n, 0, maxLights);
+      if (count < sortedN || count - sortedN > count / 4) sortSlots(count);
+    },
+
+    /**
+     * The light in each slot below its length (slot -> index; at and above it slot = index), or
+     * null while every slot holds the light of its index. Replaced, never changed, by a new sort.
+     */
+    get order() { return sorted; },
+
+    /** The packed lights in index order (a copy: the GPU's copy is in slot order). */
+    packedInIndexOrder() {
+      if (sortedN === 0) return data.slice();
+      const out = new Float32Array(data.length);
+      for (let i = 0; i < maxLights; i++) out.set(data.subarray(slotOf[i] * LIGHT_FLOATS, (slotOf[i] + 1) * LIGHT_FLOATS), i * LIGHT_FLOATS);
+      return out;
     },
 
     /** Check every light first, then write: a rejected call changes nothing. @param {number} start @param {import('./lights.js').LightSpec[]} list */
@@ -83,9 +130,20 @@ export function createLightStore(gl, tracker, maxLights) {
       checked.forEach((l, k) => {
         const i = start + k;
         specs[i] = l;
-        packLight(data, i, l, origin);
-        mark(i);
+        packLight(data, slotOf[i], l, origin);
+        mark(slotOf[i]);
       });
+    },
+
+    /**
+     * setLights(list) from index 0: write them, make their number the count, and (lightOrder
+     * 'spatial') put them in Z-order. Checked first: a rejected call changes nothing.
+     * @param {import('./lights.js').LightSpec[]} list
+     */
+    replace(list) {
+      this.set(0, list);
+      count = list.length;
+      sortSlots(count);
     },
 
     /** @param {number} i */
@@ -103,7 +161,7 @@ export function createLightStore(gl, tracker, maxLights) {
     setOrigin(o) {
       const v = check.vec('origin', o, 3);
       origin = [v[0], v[1], v[2]];
-      specs.forEach((l, i) => { if (l) packLight(data, i, l, origin); });
+      specs.forEach((l, i) => { if (l) packLight(data, slotOf[i], l, origin); });
       markAll();
     },
 

@@ -39,6 +39,11 @@ import { MAX_LIGHTS, maxCapacity } from '../passes/layout.js';
  *   'all' reads and restores those too, at that cost (default 'bindings')
  * @property {'gpu' | 'cpu'} [culling] 'gpu': the passes build the lists; 'cpu': the float64 reference culler
  *   builds them on the CPU and uploads them (the classic approach, for comparison; same shading) (default 'gpu')
+ * @property {'spatial' | 'given'} [lightOrder] the order the light store keeps the lights in on the GPU. 'spatial': along a
+ *   Z-order curve through their positions, made again when the lights are replaced (setLights from 0), when the count
+ *   shrinks or grows by more than a quarter (compaction walks far fewer mask words: 1.8x-2.3x faster at 4,096-65,536
+ *   random lights); your indices stay yours everywhere in the API, and in the chunk `ClCursor.light` is the light's slot
+ *   (for clFetchLight). 'given': slot = your index, in the chunk too (default 'spatial')
  * @property {number} [memoryBudgetMB] the most GPU memory (MB of 2^20 bytes, `info.memory.total`) the module's structures
  *   may take: a resize() above it throws a RangeError that names the cost and the old size stays in use. > 0, or
  *   Infinity for no budget (default 256)
@@ -47,7 +52,7 @@ import { MAX_LIGHTS, maxCapacity } from '../passes/layout.js';
 /** Every option and its default (frozen). @type {Readonly<Required<ClusteredLightingOptions>>} */
 export const DEFAULT_OPTIONS = Object.freeze({
   maxLights: 1024, tileSize: 'auto', slices: 64, sliceNear: null, maxLightsPerCluster: 'auto', maskFormat: 'auto', occupancy: true, checkErrors: false, gpuTimers: false, depthCulling: 'auto', lodPixels: 0, preserveState: 'bindings', culling: 'gpu',
-  memoryBudgetMB: 256,
+  lightOrder: 'spatial', memoryBudgetMB: 256,
 });
 
 /** @param {unknown} v @returns {boolean | 'finish'} */
@@ -77,6 +82,7 @@ export function parseOptions(options, maxLayers) {
     lodPixels: check.int('lodPixels', o.lodPixels, 0, 4096),
     preserveAll: check.oneOf('preserveState', o.preserveState, /** @type {const} */ (['bindings', 'all'])) === 'all',
     depthCulling: check.oneOf('depthCulling', o.depthCulling, /** @type {const} */ (['auto', 'off', 'behind', 'range'])),
+    lightOrder: check.oneOf('lightOrder', o.lightOrder, /** @type {const} */ (['spatial', 'given'])),
     memoryBudget: budgetOption(o.memoryBudgetMB) * MB,
   };
 }

@@ -119,7 +119,9 @@ describe('update()', () => {
     for (const n of [1024, 16384, 65536]) {
       const { gl: raw } = makeContext(W, H);
       const w = countingContext(raw);
-      const cl = createClusteredLighting(w.gl, { maxLights: n, maskFormat: 'rgba8', ...FIXED });
+      // lightOrder 'given': slot = index, so the rows of the lights changed below are known
+      // (the spatial order's uploads: test/lightOrder.test.js)
+      const cl = createClusteredLighting(w.gl, { maxLights: n, maskFormat: 'rgba8', ...FIXED, lightOrder: 'given' });
       cl.setLights(plazaLights(n, { range: 0.5 }));
       cl.resize(W, H);
       cl.update(CAM); // uploads everything once

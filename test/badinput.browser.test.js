@@ -89,6 +89,7 @@ test('bad construction: options, limits, contexts', () => {
     [() => createClusteredLighting(gl, { slices: 0 }), RangeError, /slices=0/],
     [() => createClusteredLighting(gl, { maskFormat: 'r32f' }), RangeError, /maskFormat="r32f", must be one of "auto", "rgba8", "float"/],
     [() => createClusteredLighting(gl, { occupancy: 'yes' }), TypeError, /occupancy="yes", must be true or false/],
+    [() => createClusteredLighting(gl, { lightOrder: 'morton' }), RangeError, /lightOrder="morton", must be one of "spatial", "given"/],
     [() => createClusteredLighting(document.createElement('canvas').getContext('webgl')), TypeError, /must be a WebGL2RenderingContext \(WebGL1 has no transform feedback/],
   ];
   for (const [call, Cls, pattern] of cases) {

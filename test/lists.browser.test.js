@@ -129,3 +129,32 @@ afterAll(() => {
   const cases = new Set(summary.flatMap((s) => s.cases.split(',')));
   console.log('cases covered:', [...cases].sort().join(', '));
 });
+
+// The GPU keeps the lights in spatial order (lightOrder 'spatial', the default: src/lightStore.js);
+// readClusters() gives the lists in the application's indices. They must be those of the GPU kept
+// in the application's order (lightOrder 'given'), entry for entry, parts masks included.
+describe('lightOrder', () => {
+  test.each([3, 7, 11])('spatial and given give the same lists in your indices (scene %i)', async (seed) => {
+    const s = randomScene(seed);
+    const { gl } = makeContext(s.width, s.height);
+    const cam = camera({ eye: s.eye, target: s.target, fovY: s.fovY, near: s.near, far: s.far, aspect: s.width / s.height });
+    const lists = {};
+    for (const lightOrder of ['spatial', 'given']) {
+      const cl = createClusteredLighting(gl, { maxLights: 512, tileSize: s.tileSize, slices: s.slices, maxLightsPerCluster: 126, lightOrder, checkErrors: true });
+      cl.setLights(s.lights);
+      cl.resize(s.width, s.height);
+      cl.update({ view: cam.view, projection: cam.projection });
+      const slots = Array.from(cl.lightSlots);
+      if (lightOrder === 'given') expect(slots).toEqual(s.lights.map((_, i) => i));
+      else expect(slots).not.toEqual(s.lights.map((_, i) => i)); // the scene's lights are not in spatial order
+      const got = await cl.readClusters();
+      lists[lightOrder] = { lists: got.lists, parts: got.parts, counts: Array.from(got.counts) };
+      expect(got.lists.every((l) => l.every((v, k) => k === 0 || l[k - 1] < v))).toBe(true); // ascending in your indices
+      cl.dispose();
+      expect(gl.getError()).toBe(gl.NO_ERROR);
+    }
+    expect(lists.spatial.counts).toEqual(lists.given.counts);
+    expect(lists.spatial.lists).toEqual(lists.given.lists);
+    expect(lists.spatial.parts).toEqual(lists.given.parts);
+  });
+});

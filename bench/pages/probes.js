@@ -7,6 +7,7 @@
 import * as twgl from 'twgl.js';
 import { DEPTH_FRAG, SCENE_VERT, SURFACE_INPUTS } from '../../scenes/renderer.js';
 import { buildBuckets, uploadBuckets } from './buckets.js';
+import { LIGHT_FLOATS } from 'webgl-clustered-lights';
 
 /** @param {string} chunk */
 const probeFrag = (chunk) => `#version 300 es
@@ -62,7 +63,7 @@ void main() {
 
 /**
  * @param {WebGL2RenderingContext} gl
- * @param {{glsl: string, setUniforms: (p: twgl.ProgramInfo) => void, packedLights: Float32Array, lightCount: number}} cl
+ * @param {{glsl: string, setUniforms: (p: twgl.ProgramInfo) => void, packedLights: Float32Array, lightSlots: Int32Array, lightCount: number}} cl
  * @param {{position: number[], normal: number[]}} mesh
  * @param {number} width @param {number} height
  */
@@ -77,7 +78,11 @@ export function createProbes(gl, cl, mesh, width, height) {
     { internalFormat: gl.RGBA32F, format: gl.RGBA, type: gl.FLOAT, minMag: gl.NEAREST },
     { format: gl.DEPTH_STENCIL, attachmentPoint: gl.DEPTH_STENCIL_ATTACHMENT },
   ], width, height);
-  const buckets = buildBuckets(cl.packedLights, cl.lightCount);
+  // The probe shader fetches lights by their place in the GPU's store (cl.lightSlots), so the
+  // buckets list places: the packed lights in that order.
+  const slots = cl.lightSlots, packed = cl.packedLights, gpuOrder = new Float32Array(slots.length * LIGHT_FLOATS);
+  slots.forEach((i, s) => gpuOrder.set(packed.subarray(i * LIGHT_FLOATS, (i + 1) * LIGHT_FLOATS), s * LIGHT_FLOATS));
+  const buckets = buildBuckets(gpuOrder, cl.lightCount);
   const bt = uploadBuckets(gl, buckets);
   gl.bindFramebuffer(gl.FRAMEBUFFER, null);
 

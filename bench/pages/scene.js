@@ -14,11 +14,12 @@ export const PLAZA_EPS = 1 / 16;
 export const STREET_CAMERA = Object.freeze({ ...PLAZA_CAMERA, eye: [0.3, 1.6, 48], target: [0.3, 1.2, 0] });
 
 /**
- * The same lights re-indexed in spatial order (a Z-order curve over x and z, 1,024 cells a side
- * over their extent): neighbours in space become neighbours in index, so a cluster's lights sit in
- * few mask words. A measurement of what an application gains by indexing its lights that way
- * (`npm run profile -- --config 'name={"order":"spatial"}'`); the benchmark's scenes keep their
- * own order.
+ * The same lights re-indexed in spatial order, as an application would do it (a Z-order curve
+ * over x and z, 1,024 cells a side over their extent; the bench uses the library through its
+ * published names only, so this is its own, not src/lightOrder.js): neighbours in space become
+ * neighbours in index. Beside `lightOrder: 'given'` (`npm run profile -- --config
+ * 'name={"order":"spatial","lightOrder":"given"}'`) it measures what the module's own order gives;
+ * the benchmark's scenes keep their own order.
  * @template {{position: ArrayLike<number>}} L @param {L[]} lights @returns {L[]}
  */
 export function spatialOrder(lights) {

@@ -58,7 +58,8 @@ void clThreeDirect( const in int i, const in vec3 geometryPosition, out Incident
 
 // The loop, inside lights_fragment_begin. A light that does not reach the fragment is skipped
 // (three.js would add its exact zero), so the clustered sum and the brute-force sum
-// (CL_THREE_ALL) perform the same additions in the same order: ascending light indices.
+// (CL_THREE_ALL) perform the same additions in the same order: ascending places in the light
+// store (src/lightStore.js).
 const LOOP = /* glsl */ `
 #if defined( RE_Direct )
 	{
