@@ -62,10 +62,14 @@ export function debugReadback(gl, tracker, state, alive) {
     async readClusters() {
       const s = current('readClusters');
       const g = s.grid, layout = s.layout;
-      const tiles = s.culling === 'cpu' ? null : await readTiles(s);
-      const words = s.cpuRecordWords ? s.cpuRecordWords
+      // Both copies are issued now, before any await: the records, the tiles and s.order (the
+      // slot -> index order the lists are mapped with) then all belong to the last update(), even
+      // if the application runs another frame while the fences are polled.
+      const tilesRead = s.culling === 'cpu' ? null : readTiles(s);
+      const wordsRead = s.cpuRecordWords ? s.cpuRecordWords
         : s.lightCount === 0 ? new Uint32Array(layout.clusters * layout.recordLayers * 4)
-          : await readRecordsAsync(gl, tracker, /** @type {WebGLTexture} */ (s.pipe.records), layout);
+          : readRecordsAsync(gl, tracker, /** @type {WebGLTexture} */ (s.pipe.records), layout);
+      const [tiles, words] = await Promise.all([tilesRead, wordsRead]);
       const used = tiles ? { tiles: layout.tiles, n: (/** @type {number} */ t) => tiles[t].n } : undefined;
       const rec = decodeRecords(words, layout.clusters, layout.recordLayers, s.capacity, used);
       if (s.order) toIndices(rec.lists, rec.parts, s.order);

@@ -157,4 +157,26 @@ describe('lightOrder', () => {
     expect(lists.spatial.lists).toEqual(lists.given.lists);
     expect(lists.spatial.parts).toEqual(lists.given.parts);
   });
+
+  test('readClusters() maps the lists of the frame it was called after, even if the order changes before it resolves', async () => {
+    const s = randomScene(5), other = randomScene(6);
+    const { gl } = makeContext(s.width, s.height);
+    const cam = camera({ eye: s.eye, target: s.target, fovY: s.fovY, near: s.near, far: s.far, aspect: s.width / s.height });
+    const cl = createClusteredLighting(gl, { maxLights: 512, tileSize: s.tileSize, slices: s.slices, maxLightsPerCluster: 126, checkErrors: true });
+    cl.setLights(s.lights);
+    cl.resize(s.width, s.height);
+    cl.update({ view: cam.view, projection: cam.projection });
+    const packed = cl.packedLights, slots = Array.from(cl.lightSlots);
+    const reading = cl.readClusters(); // not awaited: the application goes on
+    cl.setLights(other.lights.slice(0, s.lights.length)); // new lights, so a new order on the GPU
+    cl.update({ view: cam.view, projection: cam.projection });
+    expect(Array.from(cl.lightSlots)).not.toEqual(slots);
+    const got = await reading;
+    const g = makeGrid({ width: s.width, height: s.height, tileSize: s.tileSize, slices: s.slices, near: got.grid.near, far: got.grid.far, projection: cam.projection });
+    const cmp = compareLists(referenceCull(g, viewLights(cam.view, packed, s.lights.length)), { ...got, capacity: cl.capacity });
+    expect(cmp.examples).toEqual([]);
+    expect(cmp.falseNegatives).toBe(0);
+    cl.dispose();
+    expect(gl.getError()).toBe(gl.NO_ERROR);
+  });
 });
