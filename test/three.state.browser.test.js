@@ -117,6 +117,23 @@ describe('resize and pixel ratio', () => {
   });
 });
 
+describe('lightOrder through the adapter', () => {
+  it("'given' and 'spatial' (the default) both give the brute-force loop's image; a bad value is named", () => {
+    for (const lightOrder of /** @type {const} */ (['given', 'spatial'])) {
+      const { renderer, gl } = makeRenderer(W, H);
+      const { scene, camera } = yardScene(W / H);
+      const clustered = new ClusteredLights(renderer, { ...OPTIONS, lightOrder });
+      clustered.setLights(yardLights());
+      const { ours, all } = clusteredAndAll(renderer, clustered, scene, camera);
+      expect(diffPixels(ours, all)).toBe(0);
+      clustered.dispose();
+      expect(gl.getError()).toBe(gl.NO_ERROR);
+    }
+    const { renderer } = makeRenderer(W, H);
+    expect(() => new ClusteredLights(renderer, { ...OPTIONS, lightOrder: /** @type {any} */ ('morton') })).toThrow(/lightOrder="morton", must be one of "spatial", "given"/);
+  });
+});
+
 describe('dispose', () => {
   for (const order of ['clustered first', 'renderer first']) {
     it(`renderer.dispose() and clustered.dispose(), ${order}`, () => {

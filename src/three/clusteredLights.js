@@ -28,7 +28,7 @@ import { toLightSpecs } from './threeLights.js';
 /** The three.js release whose templates the adapter patches (package.json peerDependencies). */
 export const THREE_REVISION = '187';
 
-const CORE_KEYS = /** @type {const} */ (['maxLights', 'tileSize', 'slices', 'sliceNear', 'maxLightsPerCluster', 'maskFormat', 'occupancy', 'lodPixels', 'checkErrors', 'gpuTimers', 'culling']);
+const CORE_KEYS = /** @type {const} */ (['maxLights', 'tileSize', 'slices', 'sliceNear', 'maxLightsPerCluster', 'maskFormat', 'occupancy', 'lodPixels', 'checkErrors', 'gpuTimers', 'culling', 'lightOrder']);
 
 /**
  * Options of new ClusteredLights(renderer, options): the module's options that apply (README
@@ -45,7 +45,7 @@ export const DEFAULT_THREE_OPTIONS = Object.freeze({
   maxLights: DEFAULT_OPTIONS.maxLights, tileSize: DEFAULT_OPTIONS.tileSize, slices: DEFAULT_OPTIONS.slices, sliceNear: DEFAULT_OPTIONS.sliceNear,
   maxLightsPerCluster: DEFAULT_OPTIONS.maxLightsPerCluster, maskFormat: DEFAULT_OPTIONS.maskFormat, occupancy: DEFAULT_OPTIONS.occupancy,
   lodPixels: DEFAULT_OPTIONS.lodPixels, checkErrors: DEFAULT_OPTIONS.checkErrors, gpuTimers: DEFAULT_OPTIONS.gpuTimers, culling: DEFAULT_OPTIONS.culling,
-  state: /** @type {'reset' | 'restore'} */ ('reset'), loop: /** @type {'clustered' | 'all'} */ ('clustered'),
+  lightOrder: DEFAULT_OPTIONS.lightOrder, state: /** @type {'reset' | 'restore'} */ ('reset'), loop: /** @type {'clustered' | 'all'} */ ('clustered'),
 });
 
 /** Options of the module the adapter decides itself, and why. */
