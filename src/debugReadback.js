@@ -3,6 +3,7 @@
 
 import { StateError } from '../gl/errors.js';
 import { BOUNDS_FLOATS } from '../passes/layout.js';
+import { lightInSlot } from './lightOrder.js';
 import { decodeBounds, decodeRecords, decodeTiles, readBufferAsync, readRecordsAsync, readTargetAsync } from '../passes/readback.js';
 
 /**
@@ -26,7 +27,7 @@ import { decodeBounds, decodeRecords, decodeTiles, readBufferAsync, readRecordsA
  */
 function toIndices(lists, parts, order) {
   lists.forEach((list, c) => {
-    const pairs = list.map((slot, k) => [slot < order.length ? order[slot] : slot, parts[c][k]]).sort((a, b) => a[0] - b[0]);
+    const pairs = list.map((slot, k) => [lightInSlot(order, slot), parts[c][k]]).sort((a, b) => a[0] - b[0]);
     lists[c] = pairs.map((e) => e[0]);
     parts[c] = pairs.map((e) => e[1]);
   });
@@ -89,7 +90,7 @@ export function debugReadback(gl, tracker, state, alive) {
       const order = s.order;
       if (!order) return bySlot;
       const byIndex = new Array(bySlot.length);
-      bySlot.forEach((b, slot) => { byIndex[slot < order.length ? order[slot] : slot] = b; });
+      bySlot.forEach((b, slot) => { byIndex[lightInSlot(order, slot)] = b; });
       return byIndex;
     },
 

@@ -9,6 +9,13 @@
 // setLight, readClusters). Lists are ascending in slots, and the brute-force loop runs over
 // slots too, so the clustered image still equals it exactly.
 
+/**
+ * The light in slot s under an order that a sort made (slot -> index for the slots below its
+ * length; at and above it, and without an order, slot = index: src/lightStore.js).
+ * @param {Int32Array | null} order @param {number} s
+ */
+export const lightInSlot = (order, s) => (order && s < order.length ? order[s] : s);
+
 /** Cells a side of the curve's grid (10 bits an axis, a 30-bit key). */
 const CELLS = 1024;
 

@@ -5,6 +5,7 @@
 
 import { StateError } from '../gl/errors.js';
 import * as check from './check.js';
+import { lightInSlot } from './lightOrder.js';
 
 /**
  * The lights' members of the public object (README "The object"), over the store and the light source.
@@ -80,7 +81,7 @@ export function createLightSide(store, lights, s) {
     get lightSlots() {
       alive();
       const n = lights.count, order = lights.order, out = new Int32Array(n);
-      for (let s = 0; s < n; s++) out[s] = order && s < order.length ? order[s] : s;
+      for (let s = 0; s < n; s++) out[s] = lightInSlot(order, s);
       return out;
     },
   };

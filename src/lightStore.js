@@ -4,7 +4,7 @@
 // one comparison.
 // With lightOrder 'spatial' the texture's slots follow the lights' positions (src/lightOrder.js):
 // slots 0..count-1 always hold exactly the lights 0..count-1, in Z-order over those that were
-// sorted (sortedN) and in index order after them; every other light sits in the slot of its index.
+// sorted last and in index order after them; every other light sits in the slot of its index.
 // A light keeps its slot when it changes (setLight), so only changed lights are uploaded; the
 // order is made again when the lights are replaced (setLights from 0), when the count shrinks
 // (the lights dropped must leave slots 0..count-1) and when more than a quarter of the counted
@@ -27,11 +27,12 @@ export function createLightStore(gl, tracker, maxLights, lightOrder = 'spatial')
   const lo = new Int32Array(rows).fill(LIGHTS_PER_ROW), hi = new Int32Array(rows).fill(-1);
   let dirtyRows = 0;
   let count = 0;
-  // slotOf[i]: the slot of light i; lightAt[s]: the light in slot s (inverse permutations)
-  const slotOf = new Int32Array(maxLights), lightAt = new Int32Array(maxLights);
-  for (let i = 0; i < maxLights; i++) slotOf[i] = lightAt[i] = i;
-  let sortedN = 0; // lights 0..sortedN-1 fill slots 0..sortedN-1 in Z-order; every later light is in its own slot
-  /** @type {Int32Array | null} */ let sorted = null; // the last sort's slot -> index (never changed: frames keep it)
+  const slotOf = new Int32Array(maxLights); // slotOf[i]: the slot of light i
+  for (let i = 0; i < maxLights; i++) slotOf[i] = i;
+  // The last sort's slot -> index (never changed: frames keep it): lights 0..sorted.length-1 fill
+  // those slots in Z-order, every later light is in its own slot. null: slot = index everywhere.
+  /** @type {Int32Array | null} */ let sorted = null;
+  const sortedN = () => (sorted ? sorted.length : 0);
   let version = 0; // bumps on every write: keys caches of facts about the lights
   /** @type {{version: number, count: number, spots: boolean}} */ let spotCache = { version: -1, count: -1, spots: true };
   /** @type {[number, number, number]} */
@@ -58,15 +59,14 @@ export function createLightStore(gl, tracker, maxLights, lightOrder = 'spatial')
    * @param {number} n
    */
   function sortSlots(n) {
-    if (lightOrder !== 'spatial' || (n === 0 && sortedN === 0)) return; // slot = index already
+    if (lightOrder !== 'spatial' || (n === 0 && !sorted)) return; // slot = index already
     const before = data.slice(), was = slotOf.slice();
     const z = zOrder(n, (i) => specs[i]?.position ?? null);
-    for (let s = 0; s < n; s++) { lightAt[s] = z[s]; slotOf[z[s]] = s; }
-    for (let i = n; i < maxLights; i++) { lightAt[i] = i; slotOf[i] = i; }
+    for (let s = 0; s < n; s++) slotOf[z[s]] = s;
+    for (let i = n; i < maxLights; i++) slotOf[i] = i;
     for (let i = 0; i < maxLights; i++) {
       if (was[i] !== slotOf[i]) data.set(before.subarray(was[i] * LIGHT_FLOATS, (was[i] + 1) * LIGHT_FLOATS), slotOf[i] * LIGHT_FLOATS);
     }
-    sortedN = n;
     sorted = n > 0 ? z : null;
     markAll();
   }
@@ -101,7 +101,7 @@ export function createLightStore(gl, tracker, maxLights, lightOrder = 'spatial')
     /** @param {number} n */
     setCount(n) {
       count = check.int('lightCount', n, 0, maxLights);
-      if (count < sortedN || count - sortedN > count / 4) sortSlots(count);
+      if (count < sortedN() || count - sortedN() > count / 4) sortSlots(count);
     },
 
     /**
@@ -112,7 +112,7 @@ export function createLightStore(gl, tracker, maxLights, lightOrder = 'spatial')
 
     /** The packed lights in index order (a copy: the GPU's copy is in slot order). */
     packedInIndexOrder() {
-      if (sortedN === 0) return data.slice();
+      if (!sorted) return data.slice();
       const out = new Float32Array(data.length);
       for (let i = 0; i < maxLights; i++) out.set(data.subarray(slotOf[i] * LIGHT_FLOATS, (slotOf[i] + 1) * LIGHT_FLOATS), i * LIGHT_FLOATS);
       return out;
