@@ -1,7 +1,11 @@
 // A small forward renderer over twgl.js that shades a mesh with the clustered lighting chunk:
 // the same code serves the tests and the benchmark (the playground has its own renderer,
-// playground/render.js). `mode` 0 = clustered (clShade), 1 = brute force (clShadeAll); one
-// program, so both paths compile the same way.
+// playground/render.js). `mode` 0 = clustered (clShade), 1 = brute force (clShadeAll); by
+// default one program holds both, so that the tests compare two paths compiled the same way. A
+// program that times one path holds that path alone (`shade`): in the software renderers every
+// branch's code runs under a lane mask, taken or not, so the brute-force loop beside clShade cost
+// the clustered path 1.2-1.3 ms of a 14-15 ms forward pass (Chromium, 256 plaza lights, 320x180),
+// which no application's program pays.
 
 import * as twgl from 'twgl.js';
 
@@ -32,8 +36,16 @@ uniform float uRoughness;
 uniform float uMetallic;
 #define SCENE_SURFACE ClSurface(vPos, normalize(vNormal), normalize(uEye - vPos), uAlbedo, uRoughness, uMetallic)`;
 
-/** @param {string} chunk */
-export function forwardFragment(chunk) {
+/**
+ * @typedef {'both' | 'clustered' | 'all'} ShadePaths which paths the forward program holds: both
+ *   (uMode picks), clShade alone, or clShadeAll alone
+ */
+const SHADE_CALL = { both: 'uMode == 1 ? clShadeAll(s) : clShade(s)', clustered: 'clShade(s)', all: 'clShadeAll(s)' };
+
+/** @param {string} chunk @param {ShadePaths} [shade] */
+export function forwardFragment(chunk, shade = 'both') {
+  const call = SHADE_CALL[shade];
+  if (!call) throw new RangeError(`forwardFragment: shade=${JSON.stringify(shade)}, must be one of ${Object.keys(SHADE_CALL).join(', ')}`);
   return `#version 300 es
 precision highp float;
 ${chunk}
@@ -44,7 +56,7 @@ uniform float uAlpha;
 out vec4 outColor;
 void main() {
   ClSurface s = SCENE_SURFACE;
-  vec3 c = uMode == 1 ? clShadeAll(s) : clShade(s);
+  vec3 c = ${call};
   outColor = vec4(c * uExposure, uAlpha);
 }
 `;
@@ -70,14 +82,15 @@ void main() { o = vec4(0.0); }
  * @param {{glsl: string, setUniforms: (p: twgl.ProgramInfo) => void, createForwardProgram?: (vs: string, fs: string, o?: {name?: string}) => any}} cl
  *   clustered lighting (its chunk and uniforms)
  * @param {import('./geometry.js').MeshArrays} mesh
- * @param {{variants?: boolean}} [opt] variants: draw with cl.createForwardProgram (the leanest build for
- *   the last update(): no spot code without spots, no mask walk when nothing can overflow) instead of
- *   one program with every feature compiled in
+ * @param {{variants?: boolean, shade?: ShadePaths}} [opt] variants: draw with cl.createForwardProgram (the
+ *   leanest build for the last update(): no spot code without spots, no mask walk when nothing can
+ *   overflow) instead of one program with every feature compiled in; shade: the paths the program
+ *   holds (default both, `mode` picks; with one, `mode` is ignored)
  */
 export function createSceneRenderer(gl, cl, mesh, opt = {}) {
   const onError = (/** @type {string} */ msg) => { throw new Error(`scene shader: ${msg}`); };
-  const forward = opt.variants && cl.createForwardProgram ? cl.createForwardProgram(SCENE_VERT, forwardFragment('#include "clustered"'), { name: 'scene' }) : null;
-  const fixed = forward ? null : twgl.createProgramInfo(gl, [SCENE_VERT, forwardFragment(cl.glsl)], { errorCallback: onError });
+  const forward = opt.variants && cl.createForwardProgram ? cl.createForwardProgram(SCENE_VERT, forwardFragment('#include "clustered"', opt.shade), { name: 'scene' }) : null;
+  const fixed = forward ? null : twgl.createProgramInfo(gl, [SCENE_VERT, forwardFragment(cl.glsl, opt.shade)], { errorCallback: onError });
   const programInfo = () => /** @type {twgl.ProgramInfo} */ (forward ? forward.programInfo : fixed);
   const bufferInfo = twgl.createBufferInfoFromArrays(gl, { position: mesh.position, normal: mesh.normal });
   // One vertex array per program: attribute locations are the linker's choice, per program.

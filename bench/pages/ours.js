@@ -74,9 +74,10 @@ export async function createOurs(cfg) {
   const t0 = performance.now();
   const { gl, def, cl, cam, moved, mesh, camera } = build(cfg);
   const v = cfg.variant || { name: '' };
-  const renderer = createSceneRenderer(gl, cl, mesh, { variants: !!v.lean });
-  const forward = createGpuTimer(gl, !!cfg.profile);
   const brute = cfg.method === 'brute-force';
+  // The timed program holds the timed path alone, as an application's would (scenes/renderer.js).
+  const renderer = createSceneRenderer(gl, cl, mesh, { variants: !!v.lean, shade: brute ? 'all' : 'clustered' });
+  const forward = createGpuTimer(gl, !!cfg.profile);
   const depthOn = v.prepass ?? cfg.prepass ?? (cfg.options?.depthCulling ?? v.depthCulling ?? 'off') !== 'off';
   // Depth-aware culling: the module's depth pre-pass (a depth-only draw of the scene) every frame,
   // timed with the frame, then update() with that depth.
