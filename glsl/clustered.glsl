@@ -6,10 +6,13 @@
 //   vec3 clShade(ClSurface s)      lights of this fragment's cluster (GPU-made lists)
 //   vec3 clShadeAll(ClSurface s)   every light, in store order (the brute-force reference)
 //   vec3 clShadeAllPhysical(ClSurface s)  every light, inverse-square, no range (the physical reference)
+//   CL_FOR_EACH_LIGHT(fragCoord, position, i, statements)   run statements for each light i of
+//                                  the cluster (the fast way to walk it yourself: below)
 //   ClCursor clBegin(vec2 fragCoord, vec3 position); bool clNext(inout ClCursor c)
-//                                  walk the cluster's lights yourself (c.light: the light's place
-//                                  in the store, for clFetchLight; the application's index only
-//                                  with lightOrder 'given': src/lightStore.js)
+//                                  walk the cluster's lights yourself with a cursor (c.light, i
+//                                  above: the light's place in the store, for clFetchLight; the
+//                                  application's index only with lightOrder 'given':
+//                                  src/lightStore.js); slower in software renderers
 //   vec3 clShadeLightIndex(ClSurface s, int i)   light i at s; ClShading clPrepare(ClSurface s) and
 //   vec3 clShadeIndexAt(ClShading p, int i)      the same with the per-surface terms computed once
 // A fragment walks its cluster's record, skipping (unfetched) every light whose depths miss the
@@ -165,60 +168,81 @@ vec3 clShadeLightIndex(ClSurface s, int i) { return clShadeIndexAt(clPrepare(s),
 // The same walk as clBegin/clNext, written out as plain loops: a cursor passed `inout` is copied
 // in and out on every call, and in SwiftShader that copying cost more than the lighting
 // (measured: the walk alone 240-345 ms of a 310-390 ms frame at 4,096 lights).
+//   CL_FOR_EACH_LIGHT(fragCoord, position, LIGHT, STATEMENTS)
+// runs STATEMENTS once for each light of the fragment's cluster, ascending, with `int LIGHT` the
+// light's place in the store (as c.light of clNext; clShadeIndexAt / clFetchLight take it).
+// STATEMENTS may not break, continue or return (they are the walk's loop bodies) and, being a
+// macro argument, may hold commas only inside parentheses. clShade is this walk; so is the
+// three.js adapter's loop (src/three/shader.js). Names the walk declares start with clW.
+// A fragment with no list at its depth, or whose cluster holds more lights than its record,
+// walks the tile's AND the fine slice's masks instead (CL_WALK_MASKS_: a superset, ascending,
+// never drops a light); the variant without the mask walk (CL_OVERFLOW 0) loops over every light.
+// Entries come from the current layer's first channel, the layer rotated after each: the
+// channel picked by a variable (t[u & 3]) cost 9-10 ms more of a 100-120 ms forward pass in
+// SwiftShader (4,096 plaza lights, 320x180); four fixed channels a step (unrolled) cost 3-5 ms
+// more at 256 lights (five copies of the shading code). Entry 0 is the header layer's last
+// channel (the header is CL_RECORD_HEADER_UINTS = 3 uints). SwiftShader runs the shading code
+// under a lane mask even where no lane takes the branch: the loop costs per entry walked,
+// nearly as much for a skipped light as for a shaded one (docs/benchmark.md).
+#if CL_RECORD_HEADER_UINTS != 3
+#error CL_FOR_EACH_LIGHT takes entry 0 from the header layer's last channel (passes/layout.js RECORD_HEADER_UINTS)
+#endif
+#if CL_OVERFLOW
+// The third deliberate copy of the mask walk (see compact.frag).
+#define CL_WALK_MASKS_(CELL, LIGHT, STATEMENTS) \
+  for (int clWG = 0; clWG < clCounts.z; clWG++) { \
+    uint clWWords = clGroupWords(CELL.tile, 0, CELL.fine, clWG); \
+    while (clWWords != 0u) { \
+      uint clWWb = clLowestBit(clWWords); \
+      clWWords ^= clWWb; \
+      int clWW = 32 * clWG + clBitIndex(clWWb); \
+      uvec4 clWBits = clTileWord(CELL.tile, clWW) & clFineSliceWord(CELL.fine, clWW); \
+      for (int clWCh = 0; clWCh < 4; clWCh++) { \
+        uint clWB = clWBits[clWCh]; \
+        while (clWB != 0u) { \
+          uint clWLb = clLowestBit(clWB); \
+          clWB ^= clWLb; \
+          int LIGHT = clWW * CL_BITS_PER_TEXEL + clWCh * CL_BITS + clBitIndex(clWLb); \
+          STATEMENTS \
+        } \
+      } \
+    } \
+  }
+#else
+#define CL_WALK_MASKS_(CELL, LIGHT, STATEMENTS) \
+  for (int LIGHT = 0; LIGHT < clCounts.x; LIGHT++) { STATEMENTS }
+#endif
+// No lights: one branch, nothing fetched. A hidden fragment (clHidden) gets no light and walks nothing.
+#define CL_FOR_EACH_LIGHT(FRAGCOORD, POSITION, LIGHT, STATEMENTS) \
+  if (clCounts.x > 0) { \
+    ClCell clWCell = clCellOf(FRAGCOORD, POSITION); \
+    if (!clWCell.hidden) { \
+      ivec2 clWRec = clRecordTexel(clWCell.tile.x + clGrid.x * clWCell.tile.y, max(clWCell.slot, 0)); \
+      uvec4 clWT = texelFetch(clRecords, ivec3(clWRec, 0), 0); \
+      int clWCount = clWCell.slot < 0 ? clCapacity() + 1 : int(clWT.x); \
+      uint clWQ = clPlaceBits(clWCell.sub, clStepIn(clWT, clWCell.depth)); \
+      if (clWCount > clCapacity()) { \
+        CL_WALK_MASKS_(clWCell, LIGHT, STATEMENTS) \
+      } else { \
+        clWT = clWT.wxyz; \
+        for (int clWK = 0; clWK < clWCount; clWK++) { \
+          int clWU = clRecordUint(clWK); \
+          if ((clWU & 3) == 0) clWT = texelFetch(clRecords, ivec3(clWRec, clWU >> 2), 0); \
+          uint clWE = clWT.x; \
+          clWT = clWT.yzwx; \
+          if (clEntryHolds(clWE, clWQ)) { \
+            int LIGHT = clEntryLight(clWE); \
+            STATEMENTS \
+          } \
+        } \
+      } \
+    } \
+  }
+
 vec3 clShade(ClSurface s) {
-  if (clCounts.x == 0) return vec3(0.0); // no lights: one branch, nothing fetched
-  ClCell cell = clCellOf(gl_FragCoord.xy, s.position);
-  if (cell.hidden) return vec3(0.0); // never seen: no light, nothing walked
-  ivec2 rec = clRecordTexel(cell.tile.x + clGrid.x * cell.tile.y, max(cell.slot, 0));
-  uvec4 t = texelFetch(clRecords, ivec3(rec, 0), 0);
-  int count = cell.slot < 0 ? clCapacity() + 1 : int(t.x);
-  uint q = clPlaceBits(cell.sub, clStepIn(t, cell.depth));
   ClShading p = clPrepare(s);
   vec3 sum = vec3(0.0);
-  if (count > clCapacity()) {
-#if CL_OVERFLOW
-    // No record for this fragment: walk the tile AND fine-slice masks (a superset, ascending);
-    // never drops a light. The third deliberate copy of the mask walk (see compact.frag).
-    for (int g = 0; g < clCounts.z; g++) {
-      uint words = clGroupWords(cell.tile, 0, cell.fine, g);
-      while (words != 0u) {
-        uint wb = clLowestBit(words);
-        words ^= wb;
-        int w = 32 * g + clBitIndex(wb);
-        uvec4 bits = clTileWord(cell.tile, w) & clFineSliceWord(cell.fine, w);
-        for (int ch = 0; ch < 4; ch++) {
-          uint b = bits[ch];
-          while (b != 0u) {
-            uint lb = clLowestBit(b);
-            b ^= lb;
-            sum += clShadeIndexAt(p, w * CL_BITS_PER_TEXEL + ch * CL_BITS + clBitIndex(lb));
-          }
-        }
-      }
-    }
-#else
-    for (int i = 0; i < clCounts.x; i++) sum += clShadeIndexAt(p, i);
-#endif
-    return sum;
-  }
-  // Entries come from the current layer's first channel, the layer rotated after each: the
-  // channel picked by a variable (t[u & 3]) cost 9-10 ms more of a 100-120 ms forward pass in
-  // SwiftShader (4,096 plaza lights, 320x180); four fixed channels a step (unrolled) cost 3-5 ms
-  // more at 256 lights (five copies of the shading code). Entry 0 is the header layer's last
-  // channel (the header is CL_RECORD_HEADER_UINTS = 3 uints). SwiftShader runs the shading code
-  // under a lane mask even where no lane takes the branch: the loop costs per entry walked,
-  // nearly as much for a skipped light as for a shaded one (docs/benchmark.md).
-#if CL_RECORD_HEADER_UINTS != 3
-#error clShade takes entry 0 from the header layer's last channel (passes/layout.js RECORD_HEADER_UINTS)
-#endif
-  t = t.wxyz;
-  for (int k = 0; k < count; k++) {
-    int u = clRecordUint(k);
-    if ((u & 3) == 0) t = texelFetch(clRecords, ivec3(rec, u >> 2), 0); // the next layer
-    uint e = t.x;
-    t = t.yzwx;
-    if (clEntryHolds(e, q)) sum += clShadeIndexAt(p, clEntryLight(e));
-  }
+  CL_FOR_EACH_LIGHT(gl_FragCoord.xy, s.position, clI, sum += clShadeIndexAt(p, clI);)
   return sum;
 }
 

@@ -59,7 +59,9 @@ void clThreeDirect( const in int i, const in vec3 geometryPosition, out Incident
 // The loop, inside lights_fragment_begin. A light that does not reach the fragment is skipped
 // (three.js would add its exact zero), so the clustered sum and the brute-force sum
 // (CL_THREE_ALL) perform the same additions in the same order: ascending places in the light
-// store (src/lightStore.js).
+// store (src/lightStore.js). The cluster's lights through the chunk's CL_FOR_EACH_LIGHT (plain
+// loops), not the clBegin/clNext cursor, whose copying in and out of every call cost SwiftShader
+// more than the lighting (glsl/clustered.glsl).
 const LOOP = /* glsl */ `
 #if defined( RE_Direct )
 	{
@@ -67,12 +69,14 @@ const LOOP = /* glsl */ `
 	#if CL_THREE_ALL
 		for ( int clI = 0; clI < ${THREE_UNIFORMS.count}; clI ++ ) {
 			clThreeDirect( clI, geometryPosition, directLight );
-	#else
-		for ( ClCursor clC = clBegin( gl_FragCoord.xy, clThreePosition ); clNext( clC ); ) {
-			clThreeDirect( clC.light, geometryPosition, directLight );
-	#endif
 			if ( directLight.visible ) RE_Direct( directLight, geometryPosition, geometryNormal, geometryViewDir, geometryClearcoatNormal, material, reflectedLight );
 		}
+	#else
+		CL_FOR_EACH_LIGHT( gl_FragCoord.xy, clThreePosition, clI,
+			clThreeDirect( clI, geometryPosition, directLight );
+			if ( directLight.visible ) RE_Direct( directLight, geometryPosition, geometryNormal, geometryViewDir, geometryClearcoatNormal, material, reflectedLight );
+		)
+	#endif
 	}
 #endif
 `;

@@ -165,6 +165,16 @@ export function walkedImage(gl, cl, mesh, viewProj, w, h, o = {}) {
   twgl.drawBufferInfo(gl, buffers);
   const out = new Float32Array(w * h * 4);
   gl.readPixels(0, 0, w, h, gl.RGBA, gl.FLOAT, out);
+  disposeTarget(gl, fbi, buffers);
+  gl.deleteProgram(p.program);
+  return out;
+}
+
+/**
+ * Unbind and delete an offscreen target and a mesh's buffers (default framebuffer bound, depth test off after).
+ * @param {WebGL2RenderingContext} gl @param {twgl.FramebufferInfo} fbi @param {twgl.BufferInfo} buffers
+ */
+export function disposeTarget(gl, fbi, buffers) {
   gl.bindFramebuffer(gl.FRAMEBUFFER, null);
   gl.disable(gl.DEPTH_TEST);
   gl.deleteFramebuffer(fbi.framebuffer);
@@ -172,6 +182,4 @@ export function walkedImage(gl, cl, mesh, viewProj, w, h, o = {}) {
     if (a instanceof WebGLTexture) gl.deleteTexture(a); else gl.deleteRenderbuffer(/** @type {WebGLRenderbuffer} */ (a));
   }
   for (const b of Object.values(buffers.attribs || {})) gl.deleteBuffer(b.buffer);
-  gl.deleteProgram(p.program);
-  return out;
 }
