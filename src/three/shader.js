@@ -66,16 +66,12 @@ const LOOP = /* glsl */ `
 #if defined( RE_Direct )
 	{
 		vec3 clThreePosition = ( ${THREE_UNIFORMS.viewToLights} * vec4( geometryPosition, 1.0 ) ).xyz;
+	// light i through three.js's own RE_Direct (one line: a backslash-newline here would be a JS line continuation)
+	#define CL_THREE_VISIT( i ) clThreeDirect( i, geometryPosition, directLight ); if ( directLight.visible ) RE_Direct( directLight, geometryPosition, geometryNormal, geometryViewDir, geometryClearcoatNormal, material, reflectedLight );
 	#if CL_THREE_ALL
-		for ( int clI = 0; clI < ${THREE_UNIFORMS.count}; clI ++ ) {
-			clThreeDirect( clI, geometryPosition, directLight );
-			if ( directLight.visible ) RE_Direct( directLight, geometryPosition, geometryNormal, geometryViewDir, geometryClearcoatNormal, material, reflectedLight );
-		}
+		for ( int clI = 0; clI < ${THREE_UNIFORMS.count}; clI ++ ) { CL_THREE_VISIT( clI ) }
 	#else
-		CL_FOR_EACH_LIGHT( gl_FragCoord.xy, clThreePosition, clI,
-			clThreeDirect( clI, geometryPosition, directLight );
-			if ( directLight.visible ) RE_Direct( directLight, geometryPosition, geometryNormal, geometryViewDir, geometryClearcoatNormal, material, reflectedLight );
-		)
+		CL_FOR_EACH_LIGHT( gl_FragCoord.xy, clThreePosition, clI, CL_THREE_VISIT( clI ) )
 	#endif
 	}
 #endif
