@@ -91,8 +91,8 @@ ClCursor clBegin(vec2 fragCoord, vec3 position) {
   c.words = 0u;
   c.word = 0;
   c.chan = 4;
-  // The record walk takes channel x and rotates the layer (as clShade does); entry 0 is the
-  // header layer's last channel.
+  // The record walk takes channel x and rotates the layer (as CL_FOR_EACH_LIGHT does); entry 0 is
+  // the header layer's last channel.
   c.bits = h.wxyz;
   return c;
 }
@@ -161,8 +161,8 @@ vec3 clShadeIndexAt(ClShading s, int i) {
 #endif
   return clShadeInRange(s, ClLight(a.xyz, a.w, b.xyz, b.w, c.xyz, c.w), toL, d2);
 }
-// Light i at surface s (for loops of your own over clBegin/clNext; prepare once and call
-// clShadeIndexAt where you shade many lights).
+// Light i at surface s (for walks of your own, CL_FOR_EACH_LIGHT or clBegin/clNext; prepare once
+// and call clShadeIndexAt where you shade many lights).
 vec3 clShadeLightIndex(ClSurface s, int i) { return clShadeIndexAt(clPrepare(s), i); }
 
 // The same walk as clBegin/clNext, written out as plain loops: a cursor passed `inout` is copied
@@ -172,8 +172,13 @@ vec3 clShadeLightIndex(ClSurface s, int i) { return clShadeIndexAt(clPrepare(s),
 // runs STATEMENTS once for each light of the fragment's cluster, ascending, with `int LIGHT` the
 // light's place in the store (as c.light of clNext; clShadeIndexAt / clFetchLight take it).
 // STATEMENTS may not break, continue or return (they are the walk's loop bodies) and, being a
-// macro argument, may hold commas only inside parentheses. clShade is this walk; so is the
-// three.js adapter's loop (src/three/shader.js). Names the walk declares start with clW.
+// macro argument, may hold commas only inside parentheses and no preprocessor directive. They
+// are compiled twice, in the record walk and in the mask walk (code length is what software
+// renderers pay for: docs/benchmark.md). The macro is an `if` block: give it its own statement
+// (not `if (c) CL_FOR_EACH_LIGHT(...) else ...`). It expands where it is used, so a macro of
+// yours defined before that point and named like a name of its body (the clW* names, or the
+// ClCell fields tile, fine, slot, depth, sub, hidden) would rewrite it. clShade is this walk; so
+// is the three.js adapter's loop (src/three/shader.js).
 // A fragment with no list at its depth, or whose cluster holds more lights than its record,
 // walks the tile's AND the fine slice's masks instead (CL_WALK_MASKS_: a superset, ascending,
 // never drops a light); the variant without the mask walk (CL_OVERFLOW 0) loops over every light.

@@ -72,7 +72,7 @@ void main() {
   int count = clPass == 0 ? 0 : todo ? kLo : int(state.x);
   int wrote = last, first = count; // entries [first, min(count, kHi)) are this pass's
   // The mask walk (occupied words, tile AND slice bits, ascending). Written out three times on
-  // purpose, here and twice in clustered.glsl (clNext, clShade): GLSL has no callbacks, and a
+  // purpose, here and twice in clustered.glsl (clNext, CL_WALK_MASKS_): GLSL has no callbacks, and a
   // cursor passed inout costs more than the work in SwiftShader. A change to one is a change to all.
   int groups = todo ? clCounts.z : 0;
   for (int g = (last + 1) / (32 * CL_BITS_PER_TEXEL); g < groups && count < stop; g++) {

@@ -44,15 +44,14 @@ const SHADE_CALL = { both: 'uMode == 1 ? clShadeAll(s) : clShade(s)', clustered:
 
 /** @param {string} chunk @param {ShadePaths} [shade] */
 export function forwardFragment(chunk, shade = 'both') {
-  const call = SHADE_CALL[shade];
+  const call = Object.hasOwn(SHADE_CALL, shade) ? SHADE_CALL[shade] : null;
   if (!call) throw new RangeError(`forwardFragment: shade=${JSON.stringify(shade)}, must be one of ${Object.keys(SHADE_CALL).join(', ')}`);
   return `#version 300 es
 precision highp float;
 ${chunk}
 ${SURFACE_INPUTS}
 uniform float uExposure;
-uniform int uMode;
-uniform float uAlpha;
+${shade === 'both' ? 'uniform int uMode;\n' : ''}uniform float uAlpha;
 out vec4 outColor;
 void main() {
   ClSurface s = SCENE_SURFACE;

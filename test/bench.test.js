@@ -13,6 +13,7 @@ import { parseArgs as profileArgs } from '../bench/profile.mjs';
 import { selectGroups } from '../bench/run.mjs';
 import { spatialOrder } from '../bench/pages/scene.js';
 import { plazaLights } from '../scenes/plaza.js';
+import { forwardFragment } from '../scenes/renderer.js';
 import { validateResults } from '../bench/record.mjs';
 
 const ROOT = fileURLToPath(new URL('..', import.meta.url));
@@ -88,5 +89,24 @@ describe('bench command lines', () => {
     const step = (/** @type {typeof lights} */ a) => a.slice(1).reduce((s, l, i) => s + Math.hypot(l.position[0] - a[i].position[0], l.position[2] - a[i].position[2]), 0) / (a.length - 1);
     expect(step(lights)).toBeGreaterThan(40);
     expect(step(sorted)).toBeLessThan(4);
+  });
+});
+
+describe('timed programs hold the timed path alone (scenes/renderer.js shade)', () => {
+  const main = (/** @type {string} */ fs) => fs.slice(fs.indexOf('void main()'));
+  it('both paths by default (the tests), clShade alone or clShadeAll alone when asked', () => {
+    expect(main(forwardFragment('// chunk'))).toContain('uMode == 1 ? clShadeAll(s) : clShade(s)');
+    const clustered = forwardFragment('// chunk', 'clustered'), all = forwardFragment('// chunk', 'all');
+    expect(main(clustered)).toContain('clShade(s)');
+    expect(clustered).not.toContain('clShadeAll');
+    expect(clustered).not.toContain('uMode');
+    expect(main(all)).toContain('clShadeAll(s)');
+    expect(main(all)).not.toMatch(/clShade\(/);
+  });
+  it('any other value is a named RangeError, inherited names included', () => {
+    for (const bad of ['brute', 'toString', '', 'Both']) {
+      expect(() => forwardFragment('// chunk', /** @type {any} */ (bad))).toThrow(RangeError);
+      expect(() => forwardFragment('// chunk', /** @type {any} */ (bad))).toThrow(/shade=.*must be one of both, clustered, all/);
+    }
   });
 });

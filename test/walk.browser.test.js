@@ -1,7 +1,8 @@
 // CL_FOR_EACH_LIGHT (glsl/clustered.glsl), the walk clShade and the three.js adapter run, against
 // the clBegin/clNext cursor: per fragment the same lights in the same order, read back exactly
 // (count, an order-sensitive hash, the sum of the places), on the record walk, the mask walk
-// (clusters over a small capacity, glass in front of the pre-pass's depth) and hidden fragments.
+// (clusters over a small capacity, glass in front of the pre-pass's depth), hidden fragments,
+// and the variant without the mask walk (createForwardProgram, every light where no list serves).
 import { afterAll, describe, expect, test } from 'vitest';
 import * as twgl from 'twgl.js';
 import { createClusteredLighting } from '../src/index.js';
@@ -15,8 +16,8 @@ afterAll(freeContexts);
 
 /**
  * A fragment shader that walks the fragment's lights and writes (count, hash of the sequence,
- * sum of the places, whether the cursor walks the masks).
- * @param {string} chunk @param {'macro' | 'cursor'} how
+ * sum of the places, flags: 1 the cursor walks the masks, 2 the fragment is hidden).
+ * @param {string} chunk cl.glsl, or `#include "clustered"` for createForwardProgram @param {'macro' | 'cursor'} how
  */
 const walkFragment = (chunk, how) => `#version 300 es
 precision highp float;
@@ -30,15 +31,16 @@ void main() {
   ${how === 'macro'
     ? 'CL_FOR_EACH_LIGHT(gl_FragCoord.xy, vPos, i, n++; h = (h ^ uint(i)) * 16777619u; sum += uint(i);)'
     : 'while (clNext(c)) { n++; h = (h ^ uint(c.light)) * 16777619u; sum += uint(c.light); }'}
-  outWalk = uvec4(n, h, sum, c.overflow ? 1u : 0u);
+  outWalk = uvec4(n, h, sum, (c.overflow ? 1u : 0u) | (clCellOf(gl_FragCoord.xy, vPos).hidden ? 2u : 0u));
 }`;
 
 /**
  * Draw `mesh` with each walk into an RGBA32UI target and read both back.
  * @param {WebGL2RenderingContext} gl @param {any} cl @param {{position: number[], normal: number[]}} mesh
  * @param {ArrayLike<number>} viewProj @param {boolean} depthTest false: every fragment lands (the last drawn wins)
+ * @param {boolean} [variants] the programs through cl.createForwardProgram (its leanest variant for the last update())
  */
-function walks(gl, cl, mesh, viewProj, depthTest) {
+function walks(gl, cl, mesh, viewProj, depthTest, variants = false) {
   const fbi = twgl.createFramebufferInfo(gl, [
     { internalFormat: gl.RGBA32UI, format: gl.RGBA_INTEGER, type: gl.UNSIGNED_INT, minMag: gl.NEAREST },
     /** @type {any} */ ({ format: gl.DEPTH_STENCIL, attachmentPoint: gl.DEPTH_STENCIL_ATTACHMENT }),
@@ -46,7 +48,9 @@ function walks(gl, cl, mesh, viewProj, depthTest) {
   const buffers = twgl.createBufferInfoFromArrays(gl, { position: mesh.position, normal: mesh.normal });
   /** @type {Record<string, Uint32Array>} */ const out = {};
   for (const how of /** @type {const} */ (['macro', 'cursor'])) {
-    const p = twgl.createProgramInfo(gl, [SCENE_VERT, walkFragment(cl.glsl, how)], { errorCallback: (m) => { throw new Error(m); } });
+    const fp = variants ? cl.createForwardProgram(SCENE_VERT, walkFragment('#include "clustered"', how), { name: `walk-${how}` }) : null;
+    if (fp) expect(fp.variant.overflow).toBe(false); // the variant without the mask walk
+    const p = fp ? fp.programInfo : twgl.createProgramInfo(gl, [SCENE_VERT, walkFragment(cl.glsl, how)], { errorCallback: (m) => { throw new Error(m); } });
     gl.viewport(0, 0, W, H);
     gl.clearBufferuiv(gl.COLOR, 0, [0xFFFFFFFF, 0, 0, 0]);
     gl.clear(gl.DEPTH_BUFFER_BIT);
@@ -58,23 +62,28 @@ function walks(gl, cl, mesh, viewProj, depthTest) {
     twgl.drawBufferInfo(gl, buffers);
     out[how] = new Uint32Array(W * H * 4);
     gl.readPixels(0, 0, W, H, gl.RGBA_INTEGER, gl.UNSIGNED_INT, out[how]);
-    gl.deleteProgram(p.program);
+    if (fp) fp.dispose(); else gl.deleteProgram(p.program);
   }
   disposeTarget(gl, fbi, buffers);
   return out;
 }
 
-/** Pixels where the two walks differ, pixels with a fragment, lights walked, and of the mask walk. @param {Record<string, Uint32Array>} w */
+/**
+ * Pixels where the two walks differ, pixels with a fragment, lights walked, fragments on the mask
+ * walk, hidden fragments and hidden fragments that walked a light.
+ * @param {Record<string, Uint32Array>} w
+ */
 function compare(w) {
-  let differ = 0, fragments = 0, lights = 0, masks = 0;
+  let differ = 0, fragments = 0, lights = 0, masks = 0, hidden = 0, hiddenLit = 0;
   for (let i = 0; i < W * H; i++) {
     if (w.cursor[4 * i] === 0xFFFFFFFF) continue;
     fragments++;
     lights += w.cursor[4 * i];
-    if (w.cursor[4 * i + 3]) masks++;
-    for (let k = 0; k < 3; k++) if (w.macro[4 * i + k] !== w.cursor[4 * i + k]) { differ++; break; }
+    if (w.cursor[4 * i + 3] & 1) masks++;
+    if (w.cursor[4 * i + 3] & 2) { hidden++; if (w.cursor[4 * i] || w.macro[4 * i]) hiddenLit++; }
+    for (let k = 0; k < 4; k++) if (w.macro[4 * i + k] !== w.cursor[4 * i + k]) { differ++; break; }
   }
-  return { differ, fragments, lights, masks };
+  return { differ, fragments, lights, masks, hidden, hiddenLit };
 }
 
 describe('CL_FOR_EACH_LIGHT walks what clBegin/clNext walk', () => {
@@ -82,30 +91,37 @@ describe('CL_FOR_EACH_LIGHT walks what clBegin/clNext walk', () => {
   const glass = () => addWall(addWall(emptyMesh(), [0, 2, 24], 10, 4, [0, 0, 1]), [3, 1.5, 18], 6, 3, [0, 0, 1]);
 
   test.each([
-    ['no depth, automatic capacity (its first frame overflows some clusters)', {}, false],
-    ['no depth, capacity 4 (clusters over it walk the masks)', { maxLightsPerCluster: 4 }, false],
-    ['depth pre-pass, glass in front of it (no list: the masks), capacity 8', { maxLightsPerCluster: 8 }, true],
-  ])('%s: the same lights in the same order at every fragment', (_, options, prepass) => {
+    ['no depth, automatic capacity (its first frame overflows some clusters)', 1024, {}, false, false],
+    ['no depth, capacity 4 (clusters over it walk the masks)', 1024, { maxLightsPerCluster: 4 }, false, false],
+    ['depth pre-pass, glass in front of it (no list: the masks), hidden fragments, capacity 8', 1024, { maxLightsPerCluster: 8 }, true, false],
+    ['the variant without the mask walk (64 lights, capacity 64: every light where no list serves)', 64, { maxLightsPerCluster: 64 }, true, true],
+  ])('%s: the same lights in the same order at every fragment', (_, n, options, prepass, variants) => {
     const { gl } = makeContext(W, H);
-    gl.getExtension('EXT_color_buffer_float');
     const cl = createClusteredLighting(gl, { maxLights: 1024, checkErrors: true, ...options });
-    cl.setLights(plazaLights(1024));
-    cl.resize(W, H);
-    const opaque = plazaMesh();
-    const r = createSceneRenderer(gl, cl, opaque);
-    const depth = prepass ? cl.depthPrepass(r.drawDepth(cam.viewProj)) : undefined;
-    cl.update({ view: cam.view, projection: cam.projection, depth });
-    const plaza = compare(walks(gl, cl, opaque, cam.viewProj, true));
-    const hiddenToo = compare(walks(gl, cl, opaque, cam.viewProj, false)); // every fragment lands, hidden ones too
-    const panes = compare(walks(gl, cl, glass(), cam.viewProj, false));
-    console.log(`walk: ${JSON.stringify({ plaza, hiddenToo, panes })}`);
-    for (const c of [plaza, hiddenToo, panes]) expect(c.differ).toBe(0);
-    expect(plaza.fragments).toBeGreaterThan(W * H / 3);
-    expect(plaza.lights).toBeGreaterThan(plaza.fragments); // lists with lights, not empty walks
-    if (options.maxLightsPerCluster === 4) expect(plaza.masks).toBeGreaterThan(0);
-    if (prepass) expect(panes.masks).toBeGreaterThan(0);
-    expect(gl.getError()).toBe(gl.NO_ERROR);
-    r.dispose();
-    cl.dispose();
+    const r = createSceneRenderer(gl, cl, plazaMesh());
+    try {
+      cl.setLights(plazaLights(n));
+      cl.resize(W, H);
+      const depth = prepass ? cl.depthPrepass(r.drawDepth(cam.viewProj)) : undefined;
+      cl.update({ view: cam.view, projection: cam.projection, depth });
+      const plaza = compare(walks(gl, cl, plazaMesh(), cam.viewProj, true, variants));
+      const hiddenToo = compare(walks(gl, cl, plazaMesh(), cam.viewProj, false, variants)); // every fragment lands, hidden ones too
+      const panes = compare(walks(gl, cl, glass(), cam.viewProj, false, variants));
+      console.log(`walk: ${JSON.stringify({ plaza, hiddenToo, panes })}`);
+      for (const c of [plaza, hiddenToo, panes]) expect(c.differ).toBe(0);
+      expect(plaza.fragments).toBeGreaterThan(W * H / 3);
+      expect(plaza.lights).toBeGreaterThan(plaza.fragments / 4); // lists with lights, not empty walks
+      if (!prepass) expect(plaza.masks).toBeGreaterThan(0); // records over the capacity: the mask walk
+      if (prepass) {
+        expect(panes.masks).toBeGreaterThan(0); // in front of the depth: no list
+        expect(panes.lights).toBeGreaterThan(0);
+        expect(hiddenToo.hidden).toBeGreaterThan(0); // drawn without depth testing: some fragments are hidden
+        expect(hiddenToo.hiddenLit).toBe(0); // and walk nothing
+      }
+      expect(gl.getError()).toBe(gl.NO_ERROR);
+    } finally {
+      r.dispose();
+      cl.dispose();
+    }
   });
 });

@@ -88,7 +88,7 @@ export async function createOurs(cfg) {
   };
   /** @type {Record<string, number[]>} */ const passes = {};
   let lastPassFrame = -1;
-  const frame = { viewProj: cam.viewProj, eye: cam.eye, mode: brute ? 1 : 0, ...def.material };
+  const frame = { viewProj: cam.viewProj, eye: cam.eye, ...def.material }; // (the program holds one path: no mode)
   const frames = [{ camera, frame }, { camera: { view: moved.view, projection: moved.projection }, frame: { ...frame, viewProj: moved.viewProj, eye: moved.eye } }];
   let k = 0;
   const draw = (/** @type {any} */ f) => {

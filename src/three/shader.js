@@ -1,7 +1,9 @@
 // The GLSL that makes a three.js lit material shade the clustered lights. Three edits of the
 // material's fragment template, made in onBeforeCompile before three.js resolves its #includes:
 //   1. the module's forward chunk (cl.glsl) at the very top, before three.js's own chunks, so
-//      none of three.js's macros (PI, saturate, ...) rewrites its code;
+//      none of three.js's macros (PI, saturate, ...) rewrites its functions (the walk below,
+//      CL_FOR_EACH_LIGHT, expands where it is used, after them: its body names only the chunk's
+//      cl* functions, clW* locals and ClCell fields, none of which three.js r187 defines);
 //   2. after #include <lights_pars_begin> (IncidentLight, getDistanceAttenuation and
 //      getSpotAttenuation exist from there on): clThreeDirect(), which turns light i of the store
 //      into three.js's IncidentLight exactly as getPointLightInfo / getSpotLightInfo do;
