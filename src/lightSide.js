@@ -74,7 +74,7 @@ export function createLightSide(store, lights, s) {
     get packedLights() { alive(); return store.packedInIndexOrder(); },
     /**
      * Your index of the light in each place 0..lightCount-1 of the GPU's store (a copy): what the
-     * chunk's light indices (ClCursor.light, clFetchLight, clShadeLightIndex) mean. Identity
+     * chunk's light indices (ClCursor.light, CL_FOR_EACH_LIGHT's variable, clFetchLight, clShadeLightIndex) mean. Identity
      * with lightOrder 'given' or GPU lights.
      * @returns {Int32Array}
      */

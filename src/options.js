@@ -43,7 +43,7 @@ import { MAX_LIGHTS, maxCapacity } from '../passes/layout.js';
  *   Z-order curve through their positions, made again when the lights are replaced (setLights from 0), when the count
  *   drops below the lights sorted last, or when more than a quarter of the shaded lights were added since (compaction
  *   walks far fewer mask words: 1.8x-2.3x faster at 4,096-65,536 random lights); your indices stay yours everywhere in
- *   the API, and in the chunk `ClCursor.light` is the light's slot (for clFetchLight; `lightSlots` maps slots to your
+ *   the API, and in the chunk `ClCursor.light` (and CL_FOR_EACH_LIGHT's variable) is the light's slot (for clFetchLight; `lightSlots` maps slots to your
  *   indices). 'given': slot = your index, in the chunk too (default 'spatial')
  * @property {number} [memoryBudgetMB] the most GPU memory (MB of 2^20 bytes, `info.memory.total`) the module's structures
  *   may take: a resize() above it throws a RangeError that names the cost and the old size stays in use. > 0, or
