@@ -1,10 +1,11 @@
 #version 300 es
-// Pass lightRaster: one quad per light into a mask atlas (maskQuad.glsl), all lights in one
-// non-instanced draw: SwiftShader runs each instance of an instanced draw separately (measured
-// ~26 us per instance, 220 ms for 4,096 lights), a plain draw in one go.
-//   tile mask (CL_SLICE_MASK 0): one quad over the light's tile rectangle, six vertices a light;
-//   slice mask (CL_SLICE_MASK 1): one quad over its fine-slice range [f0, f1] (level 0 of the
-//   word's block, masks.glsl; the sliceLevels pass derives the coarser levels from it).
+// Pass lightRaster: one triangle per light over a rectangle of a mask atlas (maskQuad.glsl), all
+// lights in one non-instanced draw: SwiftShader runs each instance of an instanced draw
+// separately (measured ~26 us per instance, 220 ms for 4,096 lights), a plain draw in one go.
+//   tile mask (CL_SLICE_MASK 0): the light's tile rectangle, three vertices a light;
+//   slice mask (CL_SLICE_MASK 1): its fine-slice range [f0, f1] (level 0 of the word's block,
+//   masks.glsl; the sliceLevels pass derives the coarser levels from it).
+// vRect carries the rectangle: the fragment shaders discard the rest of the triangle.
 #include "common"
 #include "grid"
 #include "boundsRecord"
@@ -17,13 +18,15 @@ uniform vec2 clTarget;        // atlas size in texels
 flat out vec4 vSphere;
 flat out vec4 vValue;
 flat out ivec2 vBlock;
+flat out vec4 vRect;
 
 void main() {
-  int i = gl_VertexID / 6;
+  int i = gl_VertexID / 3;
   vec4 sph = clBoundsTexel(i, CL_BOUNDS_SPHERE);
   vSphere = sph;
   vValue = vec4(0.0);
   vBlock = ivec2(0);
+  vRect = vec4(0.0);
   if (sph.w < 0.0) { gl_Position = vec4(-2.0, -2.0, 0.0, 1.0); return; } // zero-area, clipped
   int word = i / CL_BITS_PER_TEXEL;
   ivec2 block = ivec2(word % clRasterLayout.x, word / clRasterLayout.x) * clRasterLayout.yz;
@@ -36,7 +39,8 @@ void main() {
   vec2 lo = vec2(block) + rc.xy;
   vec2 hi = vec2(block) + rc.zw + 1.0;
 #endif
-  gl_Position = clQuadVertex(gl_VertexID % 6, lo, hi, clTarget);
+  gl_Position = clRectTriangleVertex(gl_VertexID % 3, lo, hi, clTarget);
+  vRect = vec4(lo, hi);
   vValue = clMaskValue(i);
   vBlock = block;
 }

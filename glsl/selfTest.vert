@@ -1,15 +1,17 @@
 #version 300 es
-// Start-up self-test of the mask OR (passes/maskSelfTest.js): light i draws one quad (rect i)
-// carrying bit i of the texel word, with the lightRaster pass's own quad and bit code
+// Start-up self-test of the mask OR (passes/maskSelfTest.js): light i draws one triangle over
+// rect i carrying bit i of the texel word, with the lightRaster pass's own triangle and bit code
 // (maskQuad.glsl); the CPU checks the read-back texels equal the OR of the bits covering them.
 #include "common"
 #include "maskQuad"
 uniform highp sampler2D clRects; // one texel per light: x0, y0, x1, y1 (texels, exclusive end)
 uniform vec2 clTarget;
 flat out vec4 vValue;
+flat out vec4 vRect;
 void main() {
-  int i = gl_VertexID / 6;
+  int i = gl_VertexID / 3;
   vec4 r = texelFetch(clRects, ivec2(i, 0), 0);
-  gl_Position = clQuadVertex(gl_VertexID - 6 * i, r.xy, r.zw, clTarget);
+  gl_Position = clRectTriangleVertex(gl_VertexID - 3 * i, r.xy, r.zw, clTarget);
+  vRect = r;
   vValue = clMaskValue(i);
 }

@@ -1,6 +1,7 @@
-// Pass lightRaster: every visible light draws one quad into the tile-mask atlas (its tile
-// rectangle, trimmed per tile by a sphere-vs-tile-cone test) and one into the slice-mask atlas
-// (its fine-slice range; passes/sliceLevels.js derives the coarser levels). ONE/ONE blending of distinct powers of two is an exact bitwise OR because
+// Pass lightRaster: every visible light draws one triangle over its tile rectangle in the
+// tile-mask atlas (trimmed per tile by a sphere-vs-tile-cone test) and one over its fine-slice
+// range in the slice-mask atlas (passes/sliceLevels.js derives the coarser levels); the
+// fragments of a triangle outside its rectangle are discarded (glsl/maskQuad.glsl). ONE/ONE blending of distinct powers of two is an exact bitwise OR because
 // each (light, texel) pair is written at most once; maskSelfTest.js checks that on the device
 // with this pass's own quad code (glsl/maskQuad.glsl).
 
@@ -53,7 +54,7 @@ export function createLightRasterPass(gl, ctx) {
         bindTextures(gl, [[locs[k].clBounds, bounds]]);
         gl.uniform4iv(locs[k].clRasterLayout, t.layout);
         gl.uniform2f(locs[k].clTarget, t.w, t.h);
-        gl.drawArrays(gl.TRIANGLES, 0, 6 * count);
+        gl.drawArrays(gl.TRIANGLES, 0, 3 * count);
       });
       gl.disable(gl.BLEND);
       shell.end();

@@ -1,7 +1,8 @@
 // The start-up mask self-test that certifies the lightRaster pass on this device: is ONE/ONE
-// blending of distinct powers of two an exact bitwise OR, for this mask format, with quads drawn
-// as two triangles (shared diagonal through texel centres included)? It draws with the raster
-// pass's own quad and bit code (glsl/maskQuad.glsl) and fragment shader (sliceMask.frag), reads
+// blending of distinct powers of two an exact bitwise OR, for this mask format, with each
+// rectangle drawn as one triangle whose long edge passes its far corner, the rest discarded? It
+// draws with the raster pass's own triangle and bit code (glsl/maskQuad.glsl) and fragment shader
+// (sliceMask.frag), reads
 // the texels back once, and compares them with the OR computed here. A failing format is never used.
 
 import { buildProgram } from '../gl/program.js';
@@ -31,7 +32,7 @@ export function maskSelfTest(gl, tracker, sources, format) {
   for (let i = 0; i < n; i++) {
     let x0 = Math.floor(rnd() * W), y0 = Math.floor(rnd() * H);
     let x1 = x0 + 1 + Math.floor(rnd() * (W - x0)), y1 = y0 + 1 + Math.floor(rnd() * (H - y0));
-    if (i % 4 === 0) { const s = Math.min(W - x0, H - y0); x1 = x0 + s; y1 = y0 + s; } // diagonal through centres
+    if (i % 4 === 0) { const s = Math.min(W - x0, H - y0); x1 = x0 + s; y1 = y0 + s; } // square: the long edge through the far corner at 45 degrees
     if (i % 9 === 0) { x0 = 0; y0 = 0; x1 = W; y1 = H; }
     rects.set([x0, y0, x1, y1], 4 * i);
   }
@@ -65,7 +66,7 @@ export function maskSelfTest(gl, tracker, sources, format) {
     gl.uniform1i(gl.getUniformLocation(program, 'clRects'), 0);
     gl.uniform2f(gl.getUniformLocation(program, 'clTarget'), W, H);
     gl.bindVertexArray(vao);
-    gl.drawArrays(gl.TRIANGLES, 0, 6 * n);
+    gl.drawArrays(gl.TRIANGLES, 0, 3 * n);
     gl.bindVertexArray(null);
     gl.disable(gl.BLEND);
     const px = info.float ? new Float32Array(W * H * 4) : new Uint8Array(W * H * 4);
