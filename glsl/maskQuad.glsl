@@ -4,8 +4,8 @@
 // fragments outside the rectangle discarded (clInRect), carrying 2^bit in one channel. Every
 // (light, texel) pair is written at most once, which is what makes ONE/ONE blending an exact
 // bitwise OR. One triangle, not a quad of two: the software rasterizers pay per triangle more
-// than per fragment for these small primitives (the light raster 4.2-4.7 against 6.7-6.8 ms at
-// 4,096 plaza lights in SwiftShader; Firefox's frame 119-124 against 134-139 ms at 16,384:
+// than per fragment for these small primitives (the light raster 3.6-4.8 against 4.6-6.7 ms at
+// 4,096 plaza lights in SwiftShader; Firefox's frame 122-128 against 133-138 ms at 16,384:
 // docs/benchmark.md), although the triangle covers twice the rectangle's area.
 
 // Clip-space position of vertex q (0..5) of the quad [lo, hi) in a target of `size` texels.
