@@ -3,7 +3,7 @@
 // range in the slice-mask atlas (passes/sliceLevels.js derives the coarser levels); the
 // fragments of a triangle outside its rectangle are discarded (glsl/maskQuad.glsl). ONE/ONE blending of distinct powers of two is an exact bitwise OR because
 // each (light, texel) pair is written at most once; maskSelfTest.js checks that on the device
-// with this pass's own quad code (glsl/maskQuad.glsl).
+// with this pass's own triangle code (glsl/maskQuad.glsl).
 
 import { buildProgram } from '../gl/program.js';
 import { bindTextures } from '../gl/textures.js';

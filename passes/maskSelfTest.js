@@ -32,7 +32,10 @@ export function maskSelfTest(gl, tracker, sources, format) {
   for (let i = 0; i < n; i++) {
     let x0 = Math.floor(rnd() * W), y0 = Math.floor(rnd() * H);
     let x1 = x0 + 1 + Math.floor(rnd() * (W - x0)), y1 = y0 + 1 + Math.floor(rnd() * (H - y0));
-    if (i % 4 === 0) { const s = Math.min(W - x0, H - y0); x1 = x0 + s; y1 = y0 + s; } // square: the long edge through the far corner at 45 degrees
+    // One texel wide or high (a slice range's shape): the long edge then passes closest to the
+    // rectangle's texel centres (half a texel).
+    if (i % 4 === 0) x1 = x0 + 1;
+    if (i % 4 === 2) y1 = y0 + 1;
     if (i % 9 === 0) { x0 = 0; y0 = 0; x1 = W; y1 = H; }
     rects.set([x0, y0, x1, y1], 4 * i);
   }
