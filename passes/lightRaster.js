@@ -1,9 +1,10 @@
 // Pass lightRaster: every visible light draws one triangle over its tile rectangle in the
 // tile-mask atlas (trimmed per tile by a sphere-vs-tile-cone test) and one over its fine-slice
 // range in the slice-mask atlas (passes/sliceLevels.js derives the coarser levels); the
-// fragments of a triangle outside its rectangle are discarded (glsl/maskQuad.glsl). ONE/ONE blending of distinct powers of two is an exact bitwise OR because
-// each (light, texel) pair is written at most once; maskSelfTest.js checks that on the device
-// with this pass's own triangle code (glsl/maskQuad.glsl).
+// fragments of a triangle outside its rectangle are discarded (glsl/maskQuad.glsl). ONE/ONE
+// blending of distinct powers of two is an exact bitwise OR because each (light, texel) pair is
+// written at most once; maskSelfTest.js checks that on the device with this pass's own triangle
+// code (glsl/maskQuad.glsl).
 
 import { buildProgram } from '../gl/program.js';
 import { bindTextures } from '../gl/textures.js';

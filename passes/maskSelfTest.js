@@ -1,9 +1,9 @@
 // The start-up mask self-test that certifies the lightRaster pass on this device: is ONE/ONE
 // blending of distinct powers of two an exact bitwise OR, for this mask format, with each
 // rectangle drawn as one triangle whose long edge passes its far corner, the rest discarded? It
-// draws with the raster pass's own triangle and bit code (glsl/maskQuad.glsl) and fragment shader
-// (sliceMask.frag), reads
-// the texels back once, and compares them with the OR computed here. A failing format is never used.
+// draws with the raster pass's own triangle and bit code (glsl/maskQuad.glsl) and fragment
+// shader (sliceMask.frag), reads the texels back once, and compares them with the OR computed
+// here. A failing format is never used.
 
 import { buildProgram } from '../gl/program.js';
 import { targetFor } from '../gl/targets.js';
