@@ -32,19 +32,43 @@ export const UNITS = 10;
  * @property {boolean} full
  */
 
-/** @param {WebGL2RenderingContext} gl @param {boolean} [full] also read the costly state @returns {Snapshot} */
-export function saveState(gl, full = false) {
+/**
+ * @param {WebGL2RenderingContext} gl @param {boolean} [full] also read the costly state
+ * @param {WebGLTexture | null} [probe] a texture of ours, bound nowhere, that finds the active
+ *   texture unit instead of the ACTIVE_TEXTURE query: Firefox answers that one query in the GPU
+ *   process, a synchronous round trip (0.5-0.6 ms each, 1.1 ms of a 1.8 ms CPU frame at 256 plaza
+ *   lights: `npm run profile -- --browser firefox --cpu --calls`), while it answers texture
+ *   bindings in-process, as Chromium answers both
+ * @returns {Snapshot}
+ */
+export function saveState(gl, full = false, probe = null) {
   const g = /** @type {any} */ (gl);
   /** @type {Snapshot} */ const s = { caps: {}, p: {}, units: [], full };
   for (const c of CAPS) s.caps[c] = gl.isEnabled(g[c]);
-  for (const n of full ? [...CHEAP, ...COSTLY] : CHEAP) s.p[n] = gl.getParameter(g[n]);
+  for (const n of full ? [...CHEAP, ...COSTLY] : CHEAP) if (!probe || n !== 'ACTIVE_TEXTURE') s.p[n] = gl.getParameter(g[n]);
   // A program deleted while current stays current only until another is used (ours will be),
   // then it is gone: remember it as null. (DELETE_STATUS is WebGL's own flag, no GPU wait.)
   if (s.p.CURRENT_PROGRAM && gl.getProgramParameter(s.p.CURRENT_PROGRAM, gl.DELETE_STATUS)) s.p.CURRENT_PROGRAM = null;
-  for (let u = 0; u < UNITS; u++) {
-    gl.activeTexture(gl.TEXTURE0 + u);
-    s.units.push({ tex: gl.getParameter(gl.TEXTURE_BINDING_2D), array: gl.getParameter(gl.TEXTURE_BINDING_2D_ARRAY), sampler: gl.getParameter(gl.SAMPLER_BINDING) });
+  // With a probe: bound on the active unit, it shows which unit that is as the units are read;
+  // that unit's own binding goes straight back.
+  let active = -1, was = null, last = UNITS;
+  if (probe) {
+    was = gl.getParameter(gl.TEXTURE_BINDING_2D);
+    gl.bindTexture(gl.TEXTURE_2D, probe);
   }
+  for (let u = 0; u < last; u++) {
+    gl.activeTexture(gl.TEXTURE0 + u);
+    let tex = gl.getParameter(gl.TEXTURE_BINDING_2D);
+    if (probe && active < 0 && tex === probe) {
+      active = u;
+      tex = was;
+      gl.bindTexture(gl.TEXTURE_2D, was);
+    }
+    if (u < UNITS) s.units.push({ tex, array: gl.getParameter(gl.TEXTURE_BINDING_2D_ARRAY), sampler: gl.getParameter(gl.SAMPLER_BINDING) });
+    // an application's active unit past ours: read on until the probe shows (a limit, answered in-process)
+    if (probe && active < 0 && u === UNITS - 1) last = gl.getParameter(gl.MAX_COMBINED_TEXTURE_IMAGE_UNITS) || 0;
+  }
+  if (probe) s.p.ACTIVE_TEXTURE = active >= 0 ? gl.TEXTURE0 + active : gl.getParameter(gl.ACTIVE_TEXTURE); // (not found: a lost context)
   gl.activeTexture(s.p.ACTIVE_TEXTURE);
   return s;
 }

@@ -4,7 +4,7 @@ uniform ivec4 clGrid;    // tilesX, tilesY, slices (clusters per tile), tileSize
 uniform vec4 clScreen;   // width, height (pixels), near, far
 uniform vec4 clSlicing;  // sliceNear, sliceScale = (F-1)/log2(far/sliceNear) for F fine slices, log2(sliceNear), far
 uniform vec4 clProj;     // p00, p11, p02, p12 (x_ndc = p00 * x/d - p02, d = -z_view)
-uniform vec4 clProjZ;    // p22, p23, 0, 0 (z_ndc = (p22 z_view + p23) / d); all of the projection divided by -m[11]
+uniform vec4 clProjZ;    // p22, p23 (z_ndc = (p22 z_view + p23) / d; all of the projection divided by -m[11]), |clView[3].xyz|, p23 < 0 ? 1 : -1
 uniform ivec4 clCounts;  // light count, active mask words, active occupancy groups, LOD pixels (0: off)
 uniform mat4 clView;     // world (relative to the light store's origin) to view
 

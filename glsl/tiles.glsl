@@ -34,6 +34,12 @@ vec2 clViewDepthsOf(float z) {
   return vec2(min(a, b), max(a, b));
 }
 
+// The farther of clViewDepthsOf(z): the depth-buffer value half a step towards the far side
+// (clProjZ.w: +1 where larger values lie farther, p23 < 0; -1 for reversed depth). The view
+// depth is monotonic in the value over [0, 1], and the near side never maps to 3e38, so this is
+// max(a, b) with one division instead of two (the forward chunk's clHidden).
+float clViewDepthFar(float z) { return clViewDepthOf(clamp(z + clProjZ.w * clDepthParams.z, 0.0, 1.0)); }
+
 // lo = 0: every fragment in front of the far plane finds its cluster (near-plane rounding included).
 ClTile clPlainTile() { return ClTile(0.0, 3.0e38, 0, clFineSlices() - 1, CL_REFINE_BITS, clGrid.z, false); }
 
@@ -63,7 +69,8 @@ vec4 clClusterSlices(ClTile ti, int j) {
 // Is view depth d beyond depth hi (a surface's), with a slack of 2^-12 of the depth and of the
 // view's distance from the origin? Float32 positions far from the origin rebuild depths metres
 // off (at 1e6 without setOrigin, visible fragments landed beyond the depth they show).
-bool clBeyond(float d, float hi) { return d > hi + (hi + length(clView[3].xyz)) * 0.000244140625; }
+// (clProjZ.z: that distance, |clView[3].xyz|, computed once per frame by src/frame.js.)
+bool clBeyond(float d, float hi) { return d > hi + (hi + clProjZ.z) * 0.000244140625; }
 
 // The cluster of a tile that serves view depth d in fine slice f, or -1: d lies in front of the
 // tile's lists (a surface the depth did not see, e.g. a transparent one in front of the opaque
@@ -94,7 +101,7 @@ bool clHidden(vec2 fragCoord, float d) {
 #if CL_DEPTH_CULLING
   if (clDepthParams.w == 0.0) return false;
   float z = texelFetch(clDepth, ivec2(min(fragCoord, clScreen.xy - 0.5)), 0).r;
-  return z != clDepthParams.x && clBeyond(d, clViewDepthsOf(z).y);
+  return z != clDepthParams.x && clBeyond(d, clViewDepthFar(z));
 #else
   return false;
 #endif

@@ -56,7 +56,10 @@ export function createClusteredLighting(gl, options) {
   /** @type {ReturnType<typeof createPipeline>} */ let pipe;
   const store = createLightStore(gl, tracker, maxLights, o.lightOrder);
   const lights = createLightSource(gl, store, maxLights);
-  const prepass = createDepthPrepass(gl, tracker);
+  // A texture of ours, bound nowhere, that finds the application's active texture unit when the
+  // state is saved (gl/state.js saveState: the ACTIVE_TEXTURE query waits on the GPU process in Firefox).
+  /** @type {WebGLTexture | null} */ let probe = null;
+  const prepass = createDepthPrepass(gl, tracker, () => probe);
   /** @type {unknown} */ let restoreError = null;
   /** @type {import('../passes/layout.js').Layout | null} */ let layout = null;
   let size = [0, 0], disposed = false, frames = 0, lastCount = 0;
@@ -76,6 +79,7 @@ export function createClusteredLighting(gl, options) {
     try {
       baseState(gl);
       pipe = createPipeline(gl, tracker, { wanted: o.maskFormat, occupancy, maxLights, checkErrors: o.checkErrors, gpuTimers: o.gpuTimers, depthCulling, stats: grids.adaptive });
+      probe = tracker.texture();
       store.allocate(); // (re)uploads every light from the CPU copy at the next update()
       if (layout) pipe.resize(layout);
       stale = true;
@@ -98,7 +102,7 @@ export function createClusteredLighting(gl, options) {
   function applyLayout(next) {
     layout = next;
     if (gl.isContextLost()) return;
-    const snap = saveState(gl, o.preserveAll);
+    const snap = saveState(gl, o.preserveAll, probe);
     try {
       stale = true;
       pipe.resize(next);
@@ -250,7 +254,7 @@ export function createClusteredLighting(gl, options) {
       lastKey = null;
       // A frame that runs the passes first lets the grid follow the statistics of frames before.
       if (adapt()) { p = prepare(); grid = p.grid; features = p.features; }
-      const snap = saveState(gl, o.preserveAll);
+      const snap = saveState(gl, o.preserveAll, probe);
       try {
         baseState(gl);
         gl.activeTexture(gl.TEXTURE0);

@@ -10,8 +10,9 @@ import { restoreState, saveState } from '../gl/state.js';
 
 /**
  * @param {WebGL2RenderingContext} gl @param {import('../gl/tracker.js').Tracker} tracker
+ * @param {() => WebGLTexture | null} probe the texture that finds the active unit (gl/state.js saveState)
  */
-export function createDepthPrepass(gl, tracker) {
+export function createDepthPrepass(gl, tracker, probe) {
   /** @type {{tex: WebGLTexture, fb: WebGLFramebuffer, w: number, h: number} | null} */ let target = null;
 
   /** @param {number} w @param {number} h */
@@ -40,7 +41,7 @@ export function createDepthPrepass(gl, tracker) {
      * @returns {Omit<import('../passes/depthBounds.js').DepthInput, 'skipHidden'>}
      */
     run(w, h, draw, reversed, preserveAll) {
-      const snap = saveState(gl, preserveAll);
+      const snap = saveState(gl, preserveAll, probe());
       const depthState = preserveAll ? [gl.getParameter(gl.DEPTH_FUNC), gl.getParameter(gl.DEPTH_CLEAR_VALUE), gl.getParameter(gl.DEPTH_WRITEMASK)] : null;
       try {
         const t = ensure(w, h);

@@ -256,6 +256,36 @@ describe('update()', () => {
   });
 });
 
+test('the active texture unit is found without the ACTIVE_TEXTURE query, past our units too, its binding given back', () => {
+  // Firefox answers that one query in the GPU process (a synchronous round trip every frame):
+  // update() and depthPrepass() find the unit with a probe texture of their own (gl/state.js).
+  const { gl } = makeContext(W, H);
+  const cl = createClusteredLighting(gl, { maxLights: 64, checkErrors: true });
+  cl.setLights(plazaLights(64));
+  cl.resize(W, H);
+  const tex = gl.createTexture();
+  const prog = twgl.createProgram(gl, ['#version 300 es\nvoid main(){gl_Position=vec4(0);}', '#version 300 es\nprecision highp float;out vec4 o;void main(){o=vec4(1);}']);
+  gl.useProgram(prog); // the pre-pass's draw below needs one
+  const get = gl.getParameter.bind(gl);
+  let asked = 0;
+  gl.getParameter = (/** @type {number} */ p) => { if (p === gl.ACTIVE_TEXTURE) asked++; return get(p); };
+  const maxUnits = get(gl.MAX_COMBINED_TEXTURE_IMAGE_UNITS);
+  for (const [unit, bound] of [[0, null], [3, tex], [9, null], [15, tex], [maxUnits - 1, tex]]) {
+    gl.activeTexture(gl.TEXTURE0 + unit);
+    gl.bindTexture(gl.TEXTURE_2D, bound);
+    asked = 0;
+    cl.update({ ...CAM, view: CAM.view.map((v, k) => (k === 12 ? v + unit * 1e-3 : v)) }); // a new view: the passes run
+    const depth = cl.depthPrepass((g) => g.drawArrays(g.TRIANGLES, 0, 3));
+    cl.update({ ...CAM, depth });
+    expect([asked, get(gl.ACTIVE_TEXTURE) - gl.TEXTURE0, get(gl.TEXTURE_BINDING_2D)], `unit ${unit}`).toEqual([0, unit, bound]);
+    gl.bindTexture(gl.TEXTURE_2D, null);
+  }
+  gl.getParameter = get;
+  expect(gl.getError()).toBe(gl.NO_ERROR);
+  cl.dispose();
+  gl.deleteTexture(tex); gl.deleteProgram(prog);
+});
+
 test('resize() after a frame that left our textures bound does not rebind deleted ones', () => {
   const { raw: gl, cl } = plazaSetup(256, { checkErrors: true });
   const r = createSceneRenderer(gl, cl, plazaMesh());
