@@ -1,5 +1,6 @@
 // The grid controller: what the module picks when tileSize or maxLightsPerCluster is 'auto' (the
-// defaults). The tile size follows the viewport; the capacity follows the lights, from the record
+// defaults). The tile size follows the viewport and how sparse the lights are; the capacity
+// follows the fullest cluster. Both live on the record
 // statistics the GPU reduces every 8th frame and hands back a few frames later (passes/stats.js): no
 // readback waits, and a decision never depends on the frame it is applied to. Every grid gives
 // exact lists; the controller only trades compaction work against shading work.
@@ -9,9 +10,18 @@
 //              16,384 lights 847/733/742 ms at 8/16/32 px; 1,024 lights 67/59/65 ms; at 1280x720,
 //              4,096 lights 1,078/1,116/1,268/1,335 ms at 24/32/48/64 px. Shading grows with the
 //              pixels and compaction with the tiles, so the best tile grows slower than the
-//              viewport. It does not follow the light density: smaller tiles where lights are dense
+//              viewport. It does not shrink where lights are dense: smaller tiles there
 //              shorten the lists, but compaction then costs more than the shading saves (16,384
 //              lights above: 8 px is the slowest).
+//              Where lights are sparse the tiles double: the records then hold fewer than
+//              SPARSE_BELOW entries per non-empty cluster on average (2.2 at 256 plaza lights, 4.4
+//              at 512, 8.8 at 1,024 on 15 px tiles at 320x180), and per-tile and per-cluster work
+//              (compaction, the tiles' depths) outweighs the slightly longer lists. Measured at
+//              256 lights, 30 px against 15 px tiles, three interleaved runs each: Chromium
+//              15.8-16.0 against 16.4-19.5 ms, Firefox 7.9-8.4 against 8.9-9.1 ms; at 1,024
+//              lights 15 px stays the fastest (Chromium 25.5 against 25.9-26.7 ms at 24-32 px).
+//              They go back above DENSE_ABOVE (measured on the doubled tiles: a gap between the
+//              two, since doubling the tiles raises the mean, keeps a scene from flapping).
 //   capacity   grows to hold the fullest cluster (with a quarter to spare) as soon as one
 //              overflows, and shrinks when the clusters have stayed far below it for a while.
 
@@ -19,8 +29,12 @@ import { MAX_PASS_LAYERS, layerCapacity } from '../passes/layout.js';
 
 /** The smallest automatic capacity: one compaction pass of 8 layers. */
 export const MIN_AUTO_CAPACITY = layerCapacity(MAX_PASS_LAYERS * 4 - 3);
-/** Observations in a row that must agree before the capacity shrinks (growing is immediate). */
+/** Observations in a row that must agree before the capacity shrinks or the tiles double (growing is immediate). */
 const PATIENCE = 8;
+/** Mean entries per non-empty cluster below which the automatic tiles double (see the top of this file). */
+export const SPARSE_BELOW = 3;
+/** Mean entries per non-empty cluster, on doubled tiles, above which they go back to the viewport's size. */
+export const DENSE_ABOVE = 4.5;
 
 /** The tile size of an automatic grid for a viewport (see the top of this file). @param {number} w @param {number} h */
 export function autoTileSize(w, h) {
@@ -35,28 +49,56 @@ export function createGridController(o) {
   let tileSize = autoTile ? 8 : /** @type {number} */ (o.tileSize);
   let capacity = autoCap ? MIN_AUTO_CAPACITY : /** @type {number} */ (o.capacity);
   let seen = -1, roomy = 0;
+  // The viewport's automatic tile, whether the tiles are doubled (sparse lights), sparse
+  // observations in a row, and whether the next observation is the first on this viewport (it
+  // decides at once, so that a new view does not run PATIENCE observations on the wrong grid).
+  let base = tileSize, coarse = false, sparse = 0, fresh = true;
+  const tileFor = () => (coarse ? Math.min(64, 2 * base) : base);
 
   return {
     /** Does the controller change the grid between resizes (and so need the record statistics)? */
-    adaptive: autoCap,
+    adaptive: autoCap || autoTile,
     get tileSize() { return tileSize; },
     get capacity() { return capacity; },
-    /** Go back to a grid (the one chosen could not be laid out). @param {number} t @param {number} c */
-    restore(t, c) { tileSize = t; capacity = c; },
+    /** The controller's state, for restore(). */
+    save() { return { tileSize, capacity, base, coarse, sparse, roomy }; },
+    /** Go back to a saved state (the grid chosen since could not be laid out). @param {{tileSize: number, capacity: number, base: number, coarse: boolean, sparse: number, roomy: number}} v */
+    restore(v) { ({ tileSize, capacity, base, coarse, sparse, roomy } = v); },
     /** The tile size for a new viewport size. @param {number} w @param {number} h */
     forViewport(w, h) {
-      if (autoTile) tileSize = autoTileSize(w, h);
+      if (autoTile) {
+        base = autoTileSize(w, h);
+        tileSize = tileFor();
+      }
       seen = -1;
+      fresh = true;
       return tileSize;
     },
     /**
-     * Statistics of a recent frame (or null). Returns true when the capacity changed.
+     * Statistics of a recent frame (or null). Returns true when the tile size or the capacity changed.
      * @param {import('../passes/stats.js').RecordStats | null} s
      */
     observe(s) {
       if (!s || s.frame === seen) return false;
       seen = s.frame;
       let changed = false;
+      if (autoTile) {
+        const mean = s.nonEmpty > 0 ? s.pairs / s.nonEmpty : 0;
+        const first = fresh;
+        fresh = false;
+        if (!coarse && mean < SPARSE_BELOW) {
+          if (first || ++sparse >= PATIENCE) coarse = true;
+        } else {
+          sparse = 0;
+          if (coarse && mean > DENSE_ABOVE) coarse = false;
+        }
+        const t = tileFor();
+        if (t !== tileSize) {
+          tileSize = t;
+          sparse = 0;
+          changed = true;
+        }
+      }
       if (autoCap) {
         if (s.maxPerCluster > capacity) {
           capacity = Math.min(o.maxCapacity, layerCapacity(Math.ceil(s.maxPerCluster * 1.25)));

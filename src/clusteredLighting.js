@@ -117,7 +117,7 @@ export function createClusteredLighting(gl, options) {
    */
   function adapt() {
     if (!grids.adaptive || !layout) return false;
-    const before = [grids.tileSize, grids.capacity];
+    const before = grids.save();
     pipe.pollStats();
     const s = pipe.stats;
     if (!grids.observe(s && s.layout === pipe.statsLayout ? s : null)) return false;
@@ -126,7 +126,7 @@ export function createClusteredLighting(gl, options) {
       return true;
     } catch (e) {
       if (!(e instanceof RangeError)) throw e;
-      grids.restore(before[0], before[1]);
+      grids.restore(before);
       return false;
     }
   }
@@ -198,12 +198,12 @@ export function createClusteredLighting(gl, options) {
       if (lost()) return;
       check.int('width', width, 1, maxTex);
       check.int('height', height, 1, maxTex);
-      const before = [grids.tileSize, grids.capacity];
+      const before = grids.save();
       /** @type {import('../passes/layout.js').Layout} */ let next;
       try {
         next = layoutFor(width, height, grids.forViewport(width, height), grids.capacity); // throws before anything changes
       } catch (e) {
-        grids.restore(before[0], before[1]);
+        grids.restore(before);
         throw e;
       }
       size = [width, height];

@@ -59,6 +59,36 @@ describe('culling "cpu"', () => {
     cl.dispose();
   });
 
+  test('the automatic tile size doubles while the lights are sparse and comes back when they are dense; the lists are exact on both grids', async () => {
+    const w = 160, h = 90; // automatic tile 11 px, doubled 22
+    const { gl } = makeContext(w, h);
+    const cl = createClusteredLighting(gl, { maxLights: 4096, checkErrors: true });
+    cl.resize(w, h);
+    const sizes = [];
+    for (const n of [32, 4096]) {
+      const lights = plazaLights(n);
+      cl.setLights(lights);
+      const first = cl.info.grid.tileSize;
+      for (let f = 0; f < 120 && cl.info.grid.tileSize === first; f++) { // statistics come back frames later
+        const c = camera({ eye: [f * 0.001, 12, 40], target: [0, 0, 0], aspect: w / h });
+        cl.update({ view: c.view, projection: c.projection });
+        await new Promise((r) => setTimeout(r, 20));
+      }
+      const c = camera({ eye: [0, 12.5, 40], target: [0, 0, 0], aspect: w / h });
+      cl.update({ view: c.view, projection: c.projection });
+      const got = await cl.readClusters();
+      const cmp = compareLists(referenceCull(got.grid, viewLights(c.view, cl.packedLights, n)), { ...got, capacity: cl.capacity });
+      expect(cmp.examples).toEqual([]);
+      expect(cmp.falseNegatives).toBe(0); // (GPU lists may hold a few extra pairs: float32 tests err outwards)
+      expect(cmp.unordered).toBe(0);
+      sizes.push([cl.info.grid.tileSize, got.stats.meanPerNonEmpty]);
+    }
+    console.log(`automatic tile size, ${w}x${h}: 32 plaza lights ${sizes[0][0]} px (${sizes[0][1].toFixed(1)} entries a non-empty cluster), 4,096: ${sizes[1][0]} px (${sizes[1][1].toFixed(1)})`);
+    expect(sizes.map((v) => v[0])).toEqual([22, 11]);
+    expect(gl.getError()).toBe(gl.NO_ERROR);
+    cl.dispose();
+  });
+
   test('refuses GPU-resident lights, by name', () => {
     const { gl } = makeContext(8, 8);
     const cl = createClusteredLighting(gl, { maxLights: 8, culling: 'cpu' });

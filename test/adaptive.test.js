@@ -1,0 +1,69 @@
+// The grid controller (src/adaptive.js): the automatic tile size follows the viewport and the
+// light density (mean entries per non-empty cluster in the GPU's record statistics), with
+// hysteresis; a fixed tile size never moves.
+import { describe, expect, test } from 'vitest';
+import { DENSE_ABOVE, MIN_AUTO_CAPACITY, SPARSE_BELOW, autoTileSize, createGridController } from '../src/adaptive.js';
+
+let frame = 0;
+/** Statistics with a mean of `mean` entries per non-empty cluster (and a fullest cluster of 4). @param {number} mean */
+const stats = (mean, nonEmpty = 1000) => ({ maxPerCluster: 4, pairs: Math.round(mean * nonEmpty), nonEmpty, overflowed: 0, frame: frame++, layout: 0 });
+
+describe('automatic tile size', () => {
+  test('doubles at once on a new viewport whose lights are sparse, and stays there inside the gap', () => {
+    const g = createGridController({ tileSize: 'auto', capacity: 'auto', maxCapacity: 1000 });
+    expect(g.adaptive).toBe(true);
+    expect(g.forViewport(320, 180)).toBe(15);
+    expect(g.observe(stats(2.2))).toBe(true); // the first observation on this viewport decides
+    expect(g.tileSize).toBe(30);
+    expect(g.observe(stats((SPARSE_BELOW + DENSE_ABOVE) / 2))).toBe(false); // in the gap: no flapping
+    expect(g.observe(stats(DENSE_ABOVE))).toBe(false);
+    expect(g.tileSize).toBe(30);
+    expect(g.observe(stats(DENSE_ABOVE + 0.1))).toBe(true); // dense: back at once
+    expect(g.tileSize).toBe(15);
+  });
+
+  test('after the first observation, doubling waits for 8 sparse observations in a row', () => {
+    const g = createGridController({ tileSize: 'auto', capacity: 'auto', maxCapacity: 1000 });
+    g.forViewport(1280, 720);
+    expect(g.observe(stats(8.8))).toBe(false); // dense: the viewport's 31 px
+    expect(g.tileSize).toBe(31);
+    for (let k = 0; k < 7; k++) expect(g.observe(stats(1))).toBe(false);
+    expect(g.observe(stats(SPARSE_BELOW))).toBe(false); // not below: the run starts again
+    for (let k = 0; k < 7; k++) expect(g.observe(stats(1))).toBe(false);
+    expect(g.observe(stats(1))).toBe(true);
+    expect(g.tileSize).toBe(62);
+    expect(g.observe(stats(0, 0))).toBe(false); // no light in view counts as sparse
+    expect(g.tileSize).toBe(62);
+  });
+
+  test('never past 64 px; the same statistics read twice count once; save and restore give the state back', () => {
+    const g = createGridController({ tileSize: 'auto', capacity: 'auto', maxCapacity: 1000 });
+    g.forViewport(8192, 8192);
+    expect(autoTileSize(8192, 8192)).toBe(64);
+    expect(g.observe(stats(1))).toBe(false); // doubled 64 is 64: no change
+    expect(g.tileSize).toBe(64);
+    const h = createGridController({ tileSize: 'auto', capacity: 'auto', maxCapacity: 1000 });
+    h.forViewport(320, 180);
+    h.observe(stats(8));
+    const s = stats(1);
+    h.observe(s);
+    for (let k = 0; k < 10; k++) expect(h.observe(s)).toBe(false); // one frame's statistics, seen once
+    expect(h.tileSize).toBe(15);
+    const saved = h.save();
+    for (let k = 0; k < 7; k++) h.observe(stats(1));
+    expect(h.tileSize).toBe(30);
+    h.restore(saved);
+    expect([h.tileSize, h.capacity]).toEqual([15, MIN_AUTO_CAPACITY]);
+    expect(h.observe(stats(1))).toBe(false); // the sparse run restored too: 2 of 8
+  });
+
+  test('a fixed tile size never moves; the capacity alone adapts', () => {
+    const g = createGridController({ tileSize: 16, capacity: 'auto', maxCapacity: 1000 });
+    g.forViewport(320, 180);
+    for (let k = 0; k < 20; k++) expect(g.observe(stats(1))).toBe(false);
+    expect(g.tileSize).toBe(16);
+    const fixed = createGridController({ tileSize: 16, capacity: 64, maxCapacity: 1000 });
+    expect(fixed.adaptive).toBe(false);
+    expect(createGridController({ tileSize: 'auto', capacity: 64, maxCapacity: 1000 }).adaptive).toBe(true); // the tile size needs the statistics
+  });
+});
