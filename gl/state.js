@@ -2,7 +2,8 @@
 // module drops into an application's frame; the passes themselves start from baseState().
 //
 // Only state the browser answers without asking the GPU process is read (measured in Chromium:
-// bindings, enables, active texture, UNPACK_ALIGNMENT / SKIP / FLIP_Y / PREMULTIPLY, program
+// bindings, enables, active texture (Firefox asks its GPU process for that one: with a probe
+// texture saveState finds the unit instead), UNPACK_ALIGNMENT / SKIP / FLIP_Y / PREMULTIPLY, program
 // DELETE_STATUS: 0.00 ms). Blend functions and equations, colour mask and UNPACK_ROW_LENGTH are
 // synchronous round trips there (0.3-1.8 ms each, more while the GPU process is busy), so by
 // default they are not read: update() leaves them at their GL defaults (blendFunc ONE/ZERO,
@@ -11,7 +12,7 @@
 
 const CAPS = ['BLEND', 'DEPTH_TEST', 'CULL_FACE', 'SCISSOR_TEST', 'STENCIL_TEST', 'RASTERIZER_DISCARD',
   'DITHER', 'POLYGON_OFFSET_FILL', 'SAMPLE_ALPHA_TO_COVERAGE', 'SAMPLE_COVERAGE'];
-/** Read without a GPU round trip. */
+/** Read without a GPU round trip (ACTIVE_TEXTURE in Chromium only: skipped where saveState has a probe). */
 const CHEAP = ['FRAMEBUFFER_BINDING', 'READ_FRAMEBUFFER_BINDING', 'VIEWPORT', 'CURRENT_PROGRAM',
   'VERTEX_ARRAY_BINDING', 'TRANSFORM_FEEDBACK_BINDING', 'ARRAY_BUFFER_BINDING', 'PIXEL_UNPACK_BUFFER_BINDING',
   'PIXEL_PACK_BUFFER_BINDING', 'COPY_READ_BUFFER_BINDING', 'COPY_WRITE_BUFFER_BINDING', 'TRANSFORM_FEEDBACK_BUFFER_BINDING',

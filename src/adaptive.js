@@ -19,9 +19,15 @@
 //              (compaction, the tiles' depths) outweighs the slightly longer lists. Measured at
 //              256 lights, 30 px against 15 px tiles, three interleaved runs each: Chromium
 //              15.8-16.0 against 16.4-19.5 ms, Firefox 7.9-8.4 against 8.9-9.1 ms; at 1,024
-//              lights 15 px stays the fastest (Chromium 25.5 against 25.9-26.7 ms at 24-32 px).
-//              They go back above DENSE_ABOVE (measured on the doubled tiles: a gap between the
-//              two, since doubling the tiles raises the mean, keeps a scene from flapping).
+//              lights 15 px is as fast as any (Chromium 25.5 against 25.9-27.5 ms at 20-32 px, Firefox
+//              12.0-12.6 ms for all: one run).
+//              They go back above DENSE_ABOVE (measured on the doubled tiles: doubling raises
+//              the mean, 1.28x on the plaza at 256 lights). A scene whose mean rises more than
+//              that gap allows (DENSE_ABOVE / SPARSE_BELOW) comes back at once, and the rise it
+//              showed is remembered for the viewport: the tiles double again only where the mean
+//              times that rise stays at or below DENSE_ABOVE, so the grid does not flap. With a
+//              fixed maxLightsPerCluster the tiles double only while the fullest cluster is at
+//              most half the capacity, and come back when a cluster overflows.
 //   capacity   grows to hold the fullest cluster (with a quarter to spare) as soon as one
 //              overflows, and shrinks when the clusters have stayed far below it for a while.
 
@@ -52,7 +58,9 @@ export function createGridController(o) {
   // The viewport's automatic tile, whether the tiles are doubled (sparse lights), sparse
   // observations in a row, and whether the next observation is the first on this viewport (it
   // decides at once, so that a new view does not run PATIENCE observations on the wrong grid).
-  let base = tileSize, coarse = false, sparse = 0, fresh = true;
+  // rise: how much doubling raised the mean the last time it bounced back (1 until then), fine:
+  // the mean that doubled the tiles.
+  let base = tileSize, coarse = false, sparse = 0, fresh = true, rise = 1, fine = 0;
   const tileFor = () => (coarse ? Math.min(64, 2 * base) : base);
 
   return {
@@ -61,9 +69,12 @@ export function createGridController(o) {
     get tileSize() { return tileSize; },
     get capacity() { return capacity; },
     /** The controller's state, for restore(). */
-    save() { return { tileSize, capacity, base, coarse, sparse, roomy }; },
-    /** Go back to a saved state (the grid chosen since could not be laid out). @param {{tileSize: number, capacity: number, base: number, coarse: boolean, sparse: number, roomy: number}} v */
-    restore(v) { ({ tileSize, capacity, base, coarse, sparse, roomy } = v); },
+    save() { return { tileSize, capacity, base, coarse, sparse, roomy, seen, fresh, rise, fine }; },
+    /**
+     * Go back to a saved state (the grid chosen since could not be laid out).
+     * @param {{tileSize: number, capacity: number, base: number, coarse: boolean, sparse: number, roomy: number, seen: number, fresh: boolean, rise: number, fine: number}} v
+     */
+    restore(v) { ({ tileSize, capacity, base, coarse, sparse, roomy, seen, fresh, rise, fine } = v); },
     /** The tile size for a new viewport size. @param {number} w @param {number} h */
     forViewport(w, h) {
       if (autoTile) {
@@ -72,6 +83,7 @@ export function createGridController(o) {
       }
       seen = -1;
       fresh = true;
+      rise = 1;
       return tileSize;
     },
     /**
@@ -86,11 +98,16 @@ export function createGridController(o) {
         const mean = s.nonEmpty > 0 ? s.pairs / s.nonEmpty : 0;
         const first = fresh;
         fresh = false;
-        if (!coarse && mean < SPARSE_BELOW) {
-          if (first || ++sparse >= PATIENCE) coarse = true;
+        // a fixed capacity: double only with room for the fuller clusters, back on an overflow
+        const room = autoCap || 2 * s.maxPerCluster <= capacity;
+        if (!coarse && mean < SPARSE_BELOW && mean * rise <= DENSE_ABOVE && room) {
+          if (first || ++sparse >= PATIENCE) { coarse = true; fine = mean; }
         } else {
           sparse = 0;
-          if (coarse && mean > DENSE_ABOVE) coarse = false;
+          if (coarse && (mean > DENSE_ABOVE || (!autoCap && s.overflowed > 0))) {
+            coarse = false;
+            if (mean > DENSE_ABOVE) rise = Math.max(rise, mean / Math.max(fine, 1)); // (fine 0: no light was in view)
+          }
         }
         const t = tileFor();
         if (t !== tileSize) {

@@ -5,8 +5,8 @@ import { describe, expect, test } from 'vitest';
 import { DENSE_ABOVE, MIN_AUTO_CAPACITY, SPARSE_BELOW, autoTileSize, createGridController } from '../src/adaptive.js';
 
 let frame = 0;
-/** Statistics with a mean of `mean` entries per non-empty cluster (and a fullest cluster of 4). @param {number} mean */
-const stats = (mean, nonEmpty = 1000) => ({ maxPerCluster: 4, pairs: Math.round(mean * nonEmpty), nonEmpty, overflowed: 0, frame: frame++, layout: 0 });
+/** Statistics with a mean of `mean` entries per non-empty cluster (a fullest cluster of `max`). @param {number} mean */
+const stats = (mean, nonEmpty = 1000, max = 4, overflowed = 0) => ({ maxPerCluster: max, pairs: Math.round(mean * nonEmpty), nonEmpty, overflowed, frame: frame++, layout: 0 });
 
 describe('automatic tile size', () => {
   test('doubles at once on a new viewport whose lights are sparse, and stays there inside the gap', () => {
@@ -32,8 +32,26 @@ describe('automatic tile size', () => {
     for (let k = 0; k < 7; k++) expect(g.observe(stats(1))).toBe(false);
     expect(g.observe(stats(1))).toBe(true);
     expect(g.tileSize).toBe(62);
-    expect(g.observe(stats(0, 0))).toBe(false); // no light in view counts as sparse
+    expect(g.observe(stats(0, 0))).toBe(false); // no light in view: stays doubled
     expect(g.tileSize).toBe(62);
+    const e = createGridController({ tileSize: 'auto', capacity: 'auto', maxCapacity: 1000 });
+    e.forViewport(1280, 720);
+    expect(e.observe(stats(0, 0))).toBe(true); // no light in view counts as sparse
+    expect(e.tileSize).toBe(62);
+  });
+
+  test('a scene whose mean jumps past the gap on doubled tiles does not flap', () => {
+    const g = createGridController({ tileSize: 'auto', capacity: 'auto', maxCapacity: 1000 });
+    g.forViewport(320, 180);
+    expect(g.observe(stats(2.5))).toBe(true); // doubled at once
+    expect(g.observe(stats(6))).toBe(true); // 2.4x the mean on doubled tiles: back at once
+    expect(g.tileSize).toBe(15);
+    for (let k = 0; k < 20; k++) expect(g.observe(stats(2.5))).toBe(false); // 2.5 x 2.4 > 4.5: no second doubling
+    for (let k = 0; k < 7; k++) expect(g.observe(stats(1.8))).toBe(false); // 1.8 x 2.4 <= 4.5: doubles, with patience
+    expect(g.observe(stats(1.8))).toBe(true);
+    expect(g.tileSize).toBe(30);
+    g.forViewport(320, 180); // a new viewport forgets the rise
+    expect(g.tileSize).toBe(30);
   });
 
   test('never past 64 px; the same statistics read twice count once; save and restore give the state back', () => {
@@ -54,7 +72,28 @@ describe('automatic tile size', () => {
     expect(h.tileSize).toBe(30);
     h.restore(saved);
     expect([h.tileSize, h.capacity]).toEqual([15, MIN_AUTO_CAPACITY]);
+    expect(h.observe(s)).toBe(false); // the last statistics seen restored too: not counted again
     expect(h.observe(stats(1))).toBe(false); // the sparse run restored too: 2 of 8
+    const v = createGridController({ tileSize: 'auto', capacity: 'auto', maxCapacity: 1000 });
+    v.forViewport(320, 180);
+    v.observe(stats(8));
+    const before = v.save();
+    v.forViewport(640, 360); // a resize whose layout then fails
+    v.restore(before);
+    expect(v.observe(stats(1))).toBe(false); // not a first observation again: no immediate doubling
+    expect(v.tileSize).toBe(15);
+  });
+
+  test('with a fixed capacity the tiles double only with room for fuller clusters, and come back on an overflow', () => {
+    const g = createGridController({ tileSize: 'auto', capacity: 12, maxCapacity: 1000 });
+    expect(g.adaptive).toBe(true); // the tile size needs the statistics
+    g.forViewport(320, 180);
+    expect(g.observe(stats(1, 1000, 7))).toBe(false); // 2 x 7 > 12: no room
+    for (let k = 0; k < 7; k++) g.observe(stats(1, 1000, 6));
+    expect(g.observe(stats(1, 1000, 6))).toBe(true); // 2 x 6 <= 12
+    expect([g.tileSize, g.capacity]).toEqual([30, 12]);
+    expect(g.observe(stats(2, 1000, 13, 1))).toBe(true); // a cluster over the fixed capacity: back
+    expect([g.tileSize, g.capacity]).toEqual([15, 12]);
   });
 
   test('a fixed tile size never moves; the capacity alone adapts', () => {

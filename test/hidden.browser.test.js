@@ -38,25 +38,32 @@ function lighting(gl, o = {}) {
 /**
  * Lights walked per pixel by the fragments of `mesh`, drawn without depth testing (every
  * fragment lands, hidden or not); -1 where none did.
- * @param {WebGL2RenderingContext} gl @param {any} cl @param {{position: number[], normal: number[]}} mesh
+ * @param {WebGL2RenderingContext} gl @param {any} cl @param {{position: number[], normal: number[]}} mesh @param {{viewProj: any}} c
  */
-function walked(gl, cl, mesh) {
-  const out = walkedImage(gl, cl, mesh, cam.viewProj, W, H, { depthTest: false, empty: -1 });
+function walked(gl, cl, mesh, c = cam) {
+  const out = walkedImage(gl, cl, mesh, c.viewProj, W, H, { depthTest: false, empty: -1 });
   return Float32Array.from({ length: W * H }, (_, i) => out[4 * i]);
 }
 
+// Reversed depth without clip control: z_ndc negated (near at depth 1, far at 0, p23 > 0), drawn
+// with GREATER (depthPrepass's reversed), so that clHidden takes the far side of a depth value
+// the other way (glsl/tiles.glsl clViewDepthFar).
+const flipZ = (/** @type {Float32Array} */ m) => m.map((v, k) => (k % 4 === 2 ? -v : v));
+const reversedCam = { ...cam, projection: flipZ(cam.projection), viewProj: flipZ(cam.viewProj) };
+
 describe('fragments hidden behind the depth of their pixel', () => {
-  test('walk nothing; every other fragment walks what it walks without the skip', () => {
+  test.each([['standard depth', cam, false], ['reversed depth', reversedCam, true]])('%s: walk nothing; every other fragment walks what it walks without the skip', (_, cam, reversed) => {
     const { gl } = makeContext(W, H);
     const cl = lighting(gl);
     const scene = join(far(), near());
     const r = createSceneRenderer(gl, cl, scene);
-    const depth = /** @type {any} */ (cl.depthPrepass(r.drawDepth(cam.viewProj)));
+    const depth = /** @type {any} */ (cl.depthPrepass(r.drawDepth(cam.viewProj), { reversed }));
     expect(depth.skipHidden).toBe(true); // the default on a canvas without antialias
-    cl.update({ view: cam.view, projection: cam.projection, depth });
-    const farOn = walked(gl, cl, far()), nearOn = walked(gl, cl, near());
-    cl.update({ view: cam.view, projection: cam.projection, depth: { ...depth, skipHidden: false } });
-    const farOff = walked(gl, cl, far()), nearOff = walked(gl, cl, near());
+    const nf = reversed ? { near: 0.1, far: 200 } : {}; // (not readable from a reversed matrix: given)
+    cl.update({ view: cam.view, projection: cam.projection, ...nf, depth });
+    const farOn = walked(gl, cl, far(), cam), nearOn = walked(gl, cl, near(), cam);
+    cl.update({ view: cam.view, projection: cam.projection, ...nf, depth: { ...depth, skipHidden: false } });
+    const farOff = walked(gl, cl, far(), cam), nearOff = walked(gl, cl, near(), cam);
     let hidden = 0, hiddenOff = 0, shown = 0, shownSame = 0, skipped = 0;
     for (let i = 0; i < W * H; i++) {
       expect(farOff[i]).toBeGreaterThanOrEqual(0); // the far wall covers every pixel
@@ -71,7 +78,7 @@ describe('fragments hidden behind the depth of their pixel', () => {
         if (farOn[i] === farOff[i]) shownSame++;
       }
     }
-    console.log(`hidden: ${hidden} far-wall fragments behind the near wall walk ${(hiddenOff / hidden).toFixed(2)} lights each without the skip, ` +
+    console.log(`${reversed ? 'reversed' : 'standard'}: ${hidden} far-wall fragments behind the near wall walk ${(hiddenOff / hidden).toFixed(2)} lights each without the skip, ` +
       `${skipped} of them nothing with it; ${shownSame} of ${shown} visible far-wall fragments walk the same`);
     expect(hidden).toBeGreaterThan(W * H / 5);
     expect(shown).toBeGreaterThan(W * H / 5);

@@ -8,6 +8,22 @@ import { camera, compareImages, makeContext, renderPixels } from './helpers/gpu.
 
 const W = 64, H = 48;
 
+/**
+ * Frames of the plaza view, the camera 1 mm further each, until `done()` (the statistics the grid
+ * follows come back frames later) or 120 frames; then one frame of the fixed view, whose camera it returns.
+ * @param {any} cl @param {number} aspect @param {() => boolean} done
+ */
+async function framesUntil(cl, aspect, done) {
+  for (let f = 0; f < 120 && !done(); f++) {
+    const c = camera({ eye: [f * 0.001, 12, 40], target: [0, 0, 0], aspect });
+    cl.update({ view: c.view, projection: c.projection });
+    await new Promise((r) => setTimeout(r, 20));
+  }
+  const c = camera({ eye: [0, 12.5, 40], target: [0, 0, 0], aspect });
+  cl.update({ view: c.view, projection: c.projection });
+  return c;
+}
+
 describe('culling "cpu"', () => {
   test.each([
     ['plaza 2048 lights', plazaLights(2048), camera({ eye: [0, 12, 40], target: [0, 0, 0], aspect: W / H })],
@@ -44,47 +60,11 @@ describe('culling "cpu"', () => {
     cl.setLights(plazaLights(4096));
     cl.resize(W, H);
     const start = cl.capacity;
-    for (let f = 0; f < 120 && cl.capacity === start; f++) { // statistics come back frames later
-      const c = camera({ eye: [f * 0.001, 12, 40], target: [0, 0, 0], aspect: W / H });
-      cl.update({ view: c.view, projection: c.projection });
-      await new Promise((r) => setTimeout(r, 20));
-    }
-    const c = camera({ eye: [0, 12.5, 40], target: [0, 0, 0], aspect: W / H });
-    cl.update({ view: c.view, projection: c.projection });
+    const c = await framesUntil(cl, W / H, () => cl.capacity !== start);
     const got = await cl.readClusters();
     console.log(`cpu culling, 4,096 plaza lights: capacity ${start} -> ${cl.capacity}, fullest cluster ${got.stats.maxPerCluster}, overflowed ${got.stats.overflowed}`);
     expect(cl.capacity).toBeGreaterThan(start);
     expect(got.stats.overflowed).toBe(0);
-    expect(gl.getError()).toBe(gl.NO_ERROR);
-    cl.dispose();
-  });
-
-  test('the automatic tile size doubles while the lights are sparse and comes back when they are dense; the lists are exact on both grids', async () => {
-    const w = 160, h = 90; // automatic tile 11 px, doubled 22
-    const { gl } = makeContext(w, h);
-    const cl = createClusteredLighting(gl, { maxLights: 4096, checkErrors: true });
-    cl.resize(w, h);
-    const sizes = [];
-    for (const n of [32, 4096]) {
-      const lights = plazaLights(n);
-      cl.setLights(lights);
-      const first = cl.info.grid.tileSize;
-      for (let f = 0; f < 120 && cl.info.grid.tileSize === first; f++) { // statistics come back frames later
-        const c = camera({ eye: [f * 0.001, 12, 40], target: [0, 0, 0], aspect: w / h });
-        cl.update({ view: c.view, projection: c.projection });
-        await new Promise((r) => setTimeout(r, 20));
-      }
-      const c = camera({ eye: [0, 12.5, 40], target: [0, 0, 0], aspect: w / h });
-      cl.update({ view: c.view, projection: c.projection });
-      const got = await cl.readClusters();
-      const cmp = compareLists(referenceCull(got.grid, viewLights(c.view, cl.packedLights, n)), { ...got, capacity: cl.capacity });
-      expect(cmp.examples).toEqual([]);
-      expect(cmp.falseNegatives).toBe(0); // (GPU lists may hold a few extra pairs: float32 tests err outwards)
-      expect(cmp.unordered).toBe(0);
-      sizes.push([cl.info.grid.tileSize, got.stats.meanPerNonEmpty]);
-    }
-    console.log(`automatic tile size, ${w}x${h}: 32 plaza lights ${sizes[0][0]} px (${sizes[0][1].toFixed(1)} entries a non-empty cluster), 4,096: ${sizes[1][0]} px (${sizes[1][1].toFixed(1)})`);
-    expect(sizes.map((v) => v[0])).toEqual([22, 11]);
     expect(gl.getError()).toBe(gl.NO_ERROR);
     cl.dispose();
   });
@@ -123,6 +103,32 @@ describe('gpuTimers', () => {
     }
     const parts = Object.entries(t).filter(([k]) => k !== 'frame' && k !== 'total');
     expect(t.total).toBeCloseTo(parts.reduce((s, [, v]) => s + v, 0), 6);
+    expect(gl.getError()).toBe(gl.NO_ERROR);
+    cl.dispose();
+  });
+});
+
+describe('the automatic grid', () => {
+  test('the automatic tile size doubles while the lights are sparse and comes back when they are dense; the lists are exact on both grids', async () => {
+    const w = 160, h = 90; // automatic tile 11 px, doubled 22
+    const { gl } = makeContext(w, h);
+    const cl = createClusteredLighting(gl, { maxLights: 4096, checkErrors: true });
+    cl.resize(w, h);
+    const sizes = [];
+    for (const n of [32, 4096]) {
+      const lights = plazaLights(n);
+      cl.setLights(lights);
+      const first = cl.info.grid.tileSize;
+      const c = await framesUntil(cl, w / h, () => cl.info.grid.tileSize !== first);
+      const got = await cl.readClusters();
+      const cmp = compareLists(referenceCull(got.grid, viewLights(c.view, cl.packedLights, n)), { ...got, capacity: cl.capacity });
+      expect(cmp.examples).toEqual([]);
+      expect(cmp.falseNegatives).toBe(0); // (GPU lists may hold a few extra pairs: float32 tests err outwards)
+      expect(cmp.unordered).toBe(0);
+      sizes.push([cl.info.grid.tileSize, got.stats.meanPerNonEmpty]);
+    }
+    console.log(`automatic tile size, ${w}x${h}: 32 plaza lights ${sizes[0][0]} px (${sizes[0][1].toFixed(1)} entries a non-empty cluster), 4,096: ${sizes[1][0]} px (${sizes[1][1].toFixed(1)})`);
+    expect(sizes.map((v) => v[0])).toEqual([22, 11]);
     expect(gl.getError()).toBe(gl.NO_ERROR);
     cl.dispose();
   });
