@@ -49,9 +49,10 @@ void main() {
     empty = empty || row.x >= 0x80000000u;
   }
   // A shaded point's depth comes from its float32 position, which is off by a few ulps of its
-  // distance from the origin: widen by the eye's distance from the origin (clView's translation)
-  // and the depth itself, relative 2^-20 each.
-  float slack = (length(clView[3].xyz) + hi) * (1.0 / 1048576.0);
+  // distance from the origin: widen by the eye's distance from the origin (clView's translation,
+  // |clView[3].xyz| in clProjZ.z, the frame's: tiles.glsl clBeyond reads the same) and the depth
+  // itself, relative 2^-20 each.
+  float slack = (clProjZ.z + hi) * (1.0 / 1048576.0);
   float far = hi >= 3.0e38 ? hi : hi * (1.0 + clDepthWiden) + slack;
 #if CL_DEPTH_CULLING == 1
   clTileOut = clEncodeTile(0.0, empty ? 3.0e38 : far, !empty);
