@@ -46,7 +46,7 @@ import { createPassTimers } from './timers.js';
  * @param {WebGL2RenderingContext} gl @param {import('../gl/tracker.js').Tracker} tracker
  * @param {{wanted: 'auto' | 'rgba8' | 'float', occupancy: boolean, maxLights: number, checkErrors: boolean,
  *          gpuTimers: boolean | 'finish', depthCulling: 'auto' | 'off' | 'behind' | 'range', stats: boolean}} o stats: reduce the records
- *          to statistics every STATS_EVERY frames, read back frames later (passes/stats.js), for the grid controller
+ *          to statistics every STATS_EVERY frames or more (statsInterval), read back frames later (passes/stats.js), for the grid controller
  */
 export function createPipeline(gl, tracker, o) {
   /** @type {Record<string, {ok: boolean, reason: string}>} */ const selfTest = {};
@@ -96,7 +96,7 @@ export function createPipeline(gl, tracker, o) {
     gl.texSubImage2D(gl.TEXTURE_2D, 0, 0, 0, w, h, format, type, data);
     gl.bindTexture(gl.TEXTURE_2D, null);
   }
-  /** This frame's records (GPU- or CPU-made alike) into the statistics, every STATS_EVERY frames (passes/stats.js). @param {import('../glsl/frameUniforms.js').FrameUniforms} u */
+  /** This frame's records (GPU- or CPU-made alike) into the statistics, every STATS_EVERY frames or more (passes/stats.js statsInterval). @param {import('../glsl/frameUniforms.js').FrameUniforms} u */
   function recordStats(u) {
     if (o.stats && !stats.idle(frames)) step('stats', () => stats.run(u, /** @type {WebGLTexture} */ (compact.texture), frames));
   }

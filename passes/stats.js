@@ -4,23 +4,42 @@
 // when the frames before have left the queue) takes the 16 bytes once the fence has signalled,
 // and until then no new statistics are started. The grid controller (src/adaptive.js) lives on
 // these: results a few frames old.
-// Every STATS_EVERY frames, not every frame: taking the 16 bytes (getBufferSubData) is a
-// synchronous round trip to the GPU process even after the fence, in Chromium and Firefox alike
+// Every STATS_EVERY frames at least, not every frame: taking the 16 bytes (getBufferSubData) is
+// a synchronous round trip to the GPU process even after the fence, in Chromium and Firefox alike
 // (0.35-0.41 ms on an idle context; 1.05 ms a frame in the benchmark, 256 plaza lights at
-// 320x180, where the pre-pass's draw was still queued before it). A new layout (a resize, a new
-// capacity) is measured at once, so the controller sees its own decision without the wait.
+// 320x180, where the pre-pass's draw was still queued before it; Firefox 1-2.6 ms a call, most
+// at 65,536 lights). The pass times each round trip and spaces the readbacks so that they cost
+// at most READBACK_BUDGET_MS a frame on average (statsInterval: up to STATS_MOST_EVERY frames
+// apart); otherwise the readback alone would make the CPU time of a frame grow with the scene.
+// A new layout (a resize, a new capacity) is measured at once, so the controller sees its own
+// decision without the wait.
 
 import { buildProgram } from '../gl/program.js';
 import { frameLocations } from './frame.js';
 import { passShell } from './fullscreen.js';
 
 /**
- * @typedef {{maxPerCluster: number, pairs: number, nonEmpty: number, overflowed: number, frame: number, layout: number}} RecordStats
- *   layout: which layout they were made with (it counts resizes), so that statistics of an old grid are not taken for the new
+ * @typedef {{maxPerCluster: number, pairs: number, nonEmpty: number, overflowed: number, frame: number, layout: number, readbackMs: number, every: number}} RecordStats
+ *   layout: which layout they were made with (it counts resizes), so that statistics of an old grid are not taken for the new;
+ *   readbackMs: the readbacks' round trip, smoothed; every: the frames between readbacks that it gives (statsInterval)
  */
 
-/** Frames from the start of one statistics readback to the next (a new layout starts one at once). */
+/** Fewest frames from the start of one statistics readback to the next (a new layout starts one at once). */
 export const STATS_EVERY = 8;
+/** Most frames between two readbacks, however slow the round trip (the grid controller's latency). */
+export const STATS_MOST_EVERY = 32;
+/** The average CPU time a frame the readbacks may take, in ms. */
+export const READBACK_BUDGET_MS = 0.1;
+
+/**
+ * Frames between readbacks for a round trip of `costMs`: as few as keep the readbacks' average
+ * cost a frame within READBACK_BUDGET_MS, from STATS_EVERY to STATS_MOST_EVERY.
+ * @param {number} costMs
+ */
+export function statsInterval(costMs) {
+  if (!(costMs >= 0)) return STATS_EVERY; // (NaN: no clock reading yet)
+  return Math.min(STATS_MOST_EVERY, Math.max(STATS_EVERY, Math.ceil(costMs / READBACK_BUDGET_MS - 1e-9)));
+}
 
 /**
  * @param {WebGL2RenderingContext} gl @param {import('./frame.js').PassContext} ctx
@@ -42,15 +61,16 @@ export function createStatsPass(gl, ctx) {
   /** @type {RecordStats | null} */ let latest = null;
   let w = 0, h = 0, generation = 0;
   let startedFrame = -Infinity, startedGeneration = -1; // the last readback started
+  let cost = NaN, every = STATS_EVERY; // the round trip (ms, smoothed) and the cadence it gives
   /** @param {number} frame */
-  const idle = (frame) => !!pending || (frame - startedFrame < STATS_EVERY && startedGeneration === generation);
+  const idle = (frame) => !!pending || (frame - startedFrame < every && startedGeneration === generation);
 
   return {
     /** The newest statistics that arrived, or null. */
     get latest() { return latest; },
     /** Which layout is in use (statistics of another say nothing about it). */
     get layout() { return generation; },
-    /** Does run() start nothing this frame: a readback is in flight, or the last started under STATS_EVERY frames ago on this layout? @param {number} frame */
+    /** Does run() start nothing this frame: a readback is in flight, or the last started under statsInterval() frames ago on this layout? @param {number} frame */
     idle,
     /** @param {import('./layout.js').Layout} layout */
     resize(layout) {
@@ -102,10 +122,16 @@ export function createStatsPass(gl, ctx) {
       if (r !== gl.ALREADY_SIGNALED && r !== gl.CONDITION_SATISFIED) return;
       const out = new Uint32Array(4);
       gl.bindBuffer(gl.PIXEL_PACK_BUFFER, pbo);
+      const t0 = performance.now();
       gl.getBufferSubData(gl.PIXEL_PACK_BUFFER, 0, out);
+      const took = performance.now() - t0;
       gl.bindBuffer(gl.PIXEL_PACK_BUFFER, null);
       gl.deleteSync(pending.sync);
-      latest = { maxPerCluster: out[0], pairs: out[1], nonEmpty: out[2], overflowed: out[3], frame: pending.frame, layout: pending.layout };
+      // Smoothed: one slow round trip (a busy moment) does not stretch the cadence alone, and a
+      // coarse clock (Firefox rounds performance.now() to a millisecond) averages out.
+      cost = Number.isNaN(cost) ? took : 0.75 * cost + 0.25 * took;
+      every = statsInterval(cost);
+      latest = { maxPerCluster: out[0], pairs: out[1], nonEmpty: out[2], overflowed: out[3], frame: pending.frame, layout: pending.layout, readbackMs: cost, every };
       pending = null;
     },
     dispose() {

@@ -48,7 +48,7 @@ export function createApp({ canvas, gl, state, notify }) {
     const clKey = [state.tile, state.slices, state.capacity, state.mask, maxLightsFor(state.lights)].join();
     if (built.cl !== clKey || !cl) {
       const next = createClusteredLighting(gl, {
-        maxLights: maxLightsFor(state.lights), tileSize: state.tile || 'auto', slices: state.slices, maxLightsPerCluster: state.capacity || 'auto',
+        maxLights: maxLightsFor(state.lights), tileSize: state.tile || 'auto', slices: state.slices || 'auto', maxLightsPerCluster: state.capacity || 'auto',
         maskFormat: state.mask, gpuTimers: true,
       });
       try {

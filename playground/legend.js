@@ -50,7 +50,7 @@ export function legendHtml(s, info) {
       const d = info.sliceDepths || [];
       const sw = d.slice(0, 64).map((r, i) => `<span class="sw" title="slice ${i}: ${r[0].toFixed(2)}-${Number.isFinite(r[1]) ? r[1].toFixed(2) : 'inf'} m" style="background:${sliceColour(i)}"></span>`).join('');
       const ends = d.length ? `${d[0][0].toFixed(2)} m … ${d[d.length - 1][0].toFixed(1)} m +` : '';
-      return `<div>depth slices, near to far (${s.slices})</div><div class="sws">${sw}</div><div>${ends}</div>`;
+      return `<div>depth slices, near to far (${d.length})</div><div class="sws">${sw}</div><div>${ends}</div>`;
     }
     case 'overflow':
       return `<div>${swatch('rgb(255,38,25)', `cluster over capacity (${info.capacity})`)}</div><div>${swatch('#888', 'within capacity (lit image, grey)')}</div>`;

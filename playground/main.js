@@ -69,7 +69,7 @@ function start() {
   }
   let legendKey = '';
   function updateLegend() {
-    const key = [state.view, state.reach, state.heatMax, state.slices, state.fov, app.size, app.cl.capacity].join();
+    const key = [state.view, state.reach, state.heatMax, app.cl.info.grid?.slices, state.fov, app.size, app.cl.capacity].join();
     if (key === legendKey) return;
     legendKey = key;
     legendEl.innerHTML = legendHtml(state, { capacity: app.cl.capacity, sliceDepths: sliceDepths(app, state) });

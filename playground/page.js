@@ -62,14 +62,16 @@ export function capturePixels(gl) {
 }
 
 /**
- * Depth range of every slice for the current view (the library's grid functions).
- * @param {{size: number[]}} app @param {Record<string, any>} s
+ * Depth range of every slice for the current view (the library's grid functions), for the slice
+ * count in use (the automatic one follows the lights: cl.info.grid).
+ * @param {{size: number[], cl: any}} app @param {Record<string, any>} s
  */
 export function sliceDepths(app, s) {
   if (s.view !== 'slices' || !app.size[0]) return [];
   const scene = SCENES[s.scene];
   const { projection } = cameraMatrices(s, app.size[0] / app.size[1], scene);
+  const slices = app.cl?.info.grid?.slices ?? (s.slices || 64);
   // the slice depths do not depend on the tile size (0: automatic)
-  const g = makeGrid({ width: app.size[0], height: app.size[1], tileSize: s.tile || 16, slices: s.slices, near: scene.near, far: scene.far, sliceNear: null, projection });
-  return Array.from({ length: s.slices }, (_, i) => sliceDepthRange(g, i));
+  const g = makeGrid({ width: app.size[0], height: app.size[1], tileSize: s.tile || 16, slices, near: scene.near, far: scene.far, sliceNear: null, projection });
+  return Array.from({ length: slices }, (_, i) => sliceDepthRange(g, i));
 }

@@ -31,10 +31,10 @@ export const SCHEMA = {
   markers: { type: 'bool', def: true },
   seed: { type: 'int', min: 0, max: 2 ** 31 - 1, def: 1234 },
   mode: { type: 'enum', values: ['gpu', 'cpu', 'brute'], def: 'gpu' },
-  // The library's defaults (docs/guide.md, "Choosing options"): 0 is 'auto' for the tile size and
-  // the record capacity; 1,021 is the capacity every WebGL2 device allows.
+  // The library's defaults (docs/guide.md, "Choosing options"): 0 is 'auto' for the tile size, the
+  // slices and the record capacity; 1,021 is the capacity every WebGL2 device allows.
   tile: { type: 'int', min: 0, max: 512, def: 0 },
-  slices: { type: 'int', min: 1, max: 256, def: DEFAULT_OPTIONS.slices },
+  slices: { type: 'int', min: 0, max: 256, def: DEFAULT_OPTIONS.slices === 'auto' ? 0 : DEFAULT_OPTIONS.slices },
   capacity: { type: 'int', min: 0, max: 1021, def: 0 },
   mask: { type: 'enum', values: ['auto', 'float', 'rgba8'], def: 'auto' },
   view: { type: 'enum', values: ['lit', 'heat', 'slices', 'overflow', 'reach', 'diff'], def: 'lit' },

@@ -56,7 +56,7 @@ export function createGui(state, set, actions) {
   const culling = gui.addFolder('Culling');
   add(culling, 'mode', 'mode', [MODES], 'change');
   add(culling, 'tile', 'tile size (px, 0 = auto)', [0, 512, 1]);
-  add(culling, 'slices', 'depth slices', [1, 256, 1]);
+  add(culling, 'slices', 'depth slices (0 = auto)', [0, 256, 1]);
   add(culling, 'capacity', 'per-cluster capacity (0 = auto)', [0, 1021, 1]);
   add(culling, 'mask', 'mask format', [['auto', 'float', 'rgba8']], 'change');
 

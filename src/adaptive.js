@@ -1,9 +1,10 @@
 // The grid controller: what the module picks when tileSize or maxLightsPerCluster is 'auto' (the
 // defaults). The tile size follows the viewport and how sparse the lights are; the capacity
-// follows the fullest cluster. Both live on the record
-// statistics the GPU reduces every 8th frame and hands back a few frames later (passes/stats.js): no
-// readback waits, and a decision never depends on the frame it is applied to. Every grid gives
-// exact lists; the controller only trades compaction work against shading work.
+// follows the fullest cluster. Both live on the record statistics the GPU reduces every 8th
+// frame (or less often, where taking them is slow) and hands back a few frames later
+// (passes/stats.js): no readback waits, and a decision never depends on the frame it is applied
+// to. Every grid gives exact lists; the controller only trades compaction work against shading
+// work.
 //   tile size  round((width * height)^(1/4)) pixels, within [4, 64]: 15 at 320x180, 31 at
 //              1280x720. Measured (npm run profile, plaza, depth pre-pass, Chromium/SwiftShader):
 //              at 320x180, 4,096 lights, frames of 177/175/169/170 ms at 8/12/16/24 px tiles;
@@ -22,12 +23,18 @@
 //              lights 15 px is as fast as any (Chromium 25.5 against 25.9-27.5 ms at 20-32 px, Firefox
 //              12.0-12.6 ms for all: one run).
 //              They go back above DENSE_ABOVE (measured on the doubled tiles: doubling raises
-//              the mean, 1.28x on the plaza at 256 lights). A scene whose mean rises more than
+//              the mean, 1.28x on the plaza at 256 lights, 1.41x with the slices halved too). A scene whose mean rises more than
 //              that gap allows (DENSE_ABOVE / SPARSE_BELOW) comes back at once, and the rise it
 //              showed is remembered for the viewport: the tiles double again only where the mean
 //              times that rise stays at or below DENSE_ABOVE, so the grid does not flap. With a
 //              fixed maxLightsPerCluster the tiles double only while the fullest cluster is at
 //              most half the capacity, and come back when a cluster overflows.
+//   slices     'auto': AUTO_SLICES (64), halved with the tiles where lights are sparse: a cluster
+//              8 times the volume, not 4. Measured at 256 plaza lights on 30 px tiles (npm run
+//              profile, two runs each): Chromium 14.9 / 15.4 ms at 32 slices against 15.5 / 16.0
+//              at 64 (compaction 1.0 against 1.7-2.0 ms), Firefox 7.2 / 7.2 against 7.5 / 7.6; 24
+//              slices no faster. Where the tiles stay at the viewport's size 64 slices are the best
+//              (1,024 lights: docs/benchmark.md).
 //   capacity   grows to hold the fullest cluster (with a quarter to spare) as soon as one
 //              overflows, and shrinks when the clusters have stayed far below it for a while.
 
@@ -42,16 +49,20 @@ export const SPARSE_BELOW = 3;
 /** Mean entries per non-empty cluster, on doubled tiles, above which they go back to the viewport's size. */
 export const DENSE_ABOVE = 4.5;
 
+/** Depth slices of an automatic grid while its tiles are at the viewport's size (half that while they are doubled). */
+export const AUTO_SLICES = 64;
+
 /** The tile size of an automatic grid for a viewport (see the top of this file). @param {number} w @param {number} h */
 export function autoTileSize(w, h) {
   return Math.min(64, Math.max(4, Math.round(Math.sqrt(Math.sqrt(w * h)))));
 }
 
 /**
- * @param {{tileSize: number | 'auto', capacity: number | 'auto', maxCapacity: number}} o
+ * @param {{tileSize: number | 'auto', slices?: number | 'auto', capacity: number | 'auto', maxCapacity: number}} o
+ *   slices: left out, a fixed AUTO_SLICES
  */
 export function createGridController(o) {
-  const autoTile = o.tileSize === 'auto', autoCap = o.capacity === 'auto';
+  const autoTile = o.tileSize === 'auto', autoCap = o.capacity === 'auto', autoSlices = o.slices === 'auto';
   let tileSize = autoTile ? 8 : /** @type {number} */ (o.tileSize);
   let capacity = autoCap ? MIN_AUTO_CAPACITY : /** @type {number} */ (o.capacity);
   let seen = -1, roomy = 0;
@@ -62,19 +73,23 @@ export function createGridController(o) {
   // the mean that doubled the tiles.
   let base = tileSize, coarse = false, sparse = 0, fresh = true, rise = 1, fine = 0;
   const tileFor = () => (coarse ? Math.min(64, 2 * base) : base);
+  const slicesFor = () => (!autoSlices ? /** @type {number} */ (o.slices ?? AUTO_SLICES) : coarse ? AUTO_SLICES / 2 : AUTO_SLICES);
+  let slices = slicesFor();
 
   return {
     /** Does the controller change the grid between resizes (and so need the record statistics)? */
     adaptive: autoCap || autoTile,
     get tileSize() { return tileSize; },
+    /** Depth slices (clusters per tile of the plain grid). */
+    get slices() { return slices; },
     get capacity() { return capacity; },
     /** The controller's state, for restore(). */
-    save() { return { tileSize, capacity, base, coarse, sparse, roomy, seen, fresh, rise, fine }; },
+    save() { return { tileSize, slices, capacity, base, coarse, sparse, roomy, seen, fresh, rise, fine }; },
     /**
      * Go back to a saved state (the grid chosen since could not be laid out).
-     * @param {{tileSize: number, capacity: number, base: number, coarse: boolean, sparse: number, roomy: number, seen: number, fresh: boolean, rise: number, fine: number}} v
+     * @param {{tileSize: number, slices: number, capacity: number, base: number, coarse: boolean, sparse: number, roomy: number, seen: number, fresh: boolean, rise: number, fine: number}} v
      */
-    restore(v) { ({ tileSize, capacity, base, coarse, sparse, roomy, seen, fresh, rise, fine } = v); },
+    restore(v) { ({ tileSize, slices, capacity, base, coarse, sparse, roomy, seen, fresh, rise, fine } = v); },
     /** The tile size for a new viewport size. @param {number} w @param {number} h */
     forViewport(w, h) {
       if (autoTile) {
@@ -109,9 +124,10 @@ export function createGridController(o) {
             if (mean > DENSE_ABOVE) rise = Math.max(rise, mean / Math.max(fine, 1)); // (fine 0: no light was in view)
           }
         }
-        const t = tileFor();
-        if (t !== tileSize) {
+        const t = tileFor(), n = slicesFor();
+        if (t !== tileSize || n !== slices) { // (at a 64 px viewport tile only the slices change)
           tileSize = t;
+          slices = n;
           sparse = 0;
           changed = true;
         }

@@ -25,6 +25,19 @@ export function int(name, v, min, max) {
 }
 
 /**
+ * 'auto' or an integer in [min, max].
+ * @param {string} name @param {unknown} v @param {number} min @param {number} max
+ * @returns {number | 'auto'}
+ */
+export function intOrAuto(name, v, min, max) {
+  if (v === 'auto') return 'auto';
+  if (typeof v !== 'number' || !Number.isInteger(v) || v < min || v > max) {
+    throw new RangeError(`${name}=${show(v)}, must be 'auto' or an integer in ${min}..${max}`);
+  }
+  return v;
+}
+
+/**
  * Finite number in [min, max] (either bound may be open with the flags). An infinite bound is
  * no bound: the message then says "> min" or "<= max", since Infinity itself is never allowed.
  * @param {string} name @param {unknown} v @param {number} min @param {number} max

@@ -47,8 +47,8 @@ export function createClusteredLighting(gl, options) {
   /** @type {number} */ const maxLayers = gl.getParameter(gl.MAX_ARRAY_TEXTURE_LAYERS);
   /** @type {number} */ const maxDrawBuffers = Math.min(gl.getParameter(gl.MAX_DRAW_BUFFERS), gl.getParameter(gl.MAX_COLOR_ATTACHMENTS));
   const o = parseOptions(options, maxLayers);
-  const { maxLights, slices, occupancy, depthCulling, preserveAll } = o;
-  const grids = createGridController({ tileSize: o.tileSize, capacity: o.capacity, maxCapacity: maxCapacity(maxLayers) });
+  const { maxLights, occupancy, depthCulling, preserveAll } = o;
+  const grids = createGridController({ tileSize: o.tileSize, slices: o.slices, capacity: o.capacity, maxCapacity: maxCapacity(maxLayers) });
   let culling = o.culling, lodPixels = o.lodPixels;
 
   const tracker = createTracker(gl);
@@ -93,7 +93,7 @@ export function createClusteredLighting(gl, options) {
 
   /** @param {number} w @param {number} h @param {number} tileSize @param {number} capacity */
   function layoutFor(w, h, tileSize, capacity) {
-    const next = computeLayout({ width: w, height: h, tileSize, slices, maxLights, capacity, mask: pipe.mask, maxTextureSize: maxTex, maxDrawBuffers, maxLayers });
+    const next = computeLayout({ width: w, height: h, tileSize, slices: grids.slices, maxLights, capacity, mask: pipe.mask, maxTextureSize: maxTex, maxDrawBuffers, maxLayers });
     checkBudget(next, pipe.mask, occupancy, depthCulling !== 'off', o.memoryBudget, w, h, tileSize);
     return next;
   }
@@ -232,7 +232,7 @@ export function createClusteredLighting(gl, options) {
           api.resize(gl.drawingBufferWidth, gl.drawingBufferHeight);
         }
         prepare = () => prepareFrame({
-          camera: cam, size, layout: /** @type {import('../passes/layout.js').Layout} */ (layout), tileSize: grids.tileSize, slices, sliceNear: o.sliceNear,
+          camera: cam, size, layout: /** @type {import('../passes/layout.js').Layout} */ (layout), tileSize: grids.tileSize, slices: /** @type {import('../passes/layout.js').Layout} */ (layout).slices, sliceNear: o.sliceNear,
           lodPixels, origin: store.origin, count, spots: lights.spots, capacity: grids.capacity, cpu: culling === 'cpu', managed: managed.size > 0, uniforms,
         });
         p = prepare();
@@ -335,7 +335,7 @@ export function createClusteredLighting(gl, options) {
       return {
         maskFormat: pipe.format, selfTest: { ...pipe.selfTest }, capacity: grids.capacity, maxLights, occupancy, culling,
         gpuTimers: pipe.timers.available, gpuTimersSkipped: pipe.timers.skipped, framesSkipped: skipped,
-        grid: layout ? { tilesX: layout.tilesX, tilesY: layout.tilesY, slices, tileSize: grids.tileSize, clusters: layout.clusters, adaptive: grids.adaptive } : null,
+        grid: layout ? { tilesX: layout.tilesX, tilesY: layout.tilesY, slices: layout.slices, tileSize: grids.tileSize, clusters: layout.clusters, adaptive: grids.adaptive } : null,
         stats: pipe.stats,
         memory: layout ? memoryOf(layout, pipe.mask, occupancy, depthCulling !== 'off') : null,
         memoryBudgetMB: o.memoryBudget / MB,

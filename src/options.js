@@ -10,8 +10,9 @@ import { MAX_LIGHTS, maxCapacity } from '../passes/layout.js';
  * @property {number} [maxLights] capacity of the light store, 1..65536 (default 1024)
  * @property {number | 'auto'} [tileSize] tile edge in pixels, 1..4096; 'auto': picked from the viewport and then from how many
  *   lights the clusters hold (src/adaptive.js) (default 'auto')
- * @property {number} [slices] clusters per tile: the depth slices of the plain grid, 1..1024; depth-aware culling refines
- *   each into up to 4 (default 64)
+ * @property {number | 'auto'} [slices] clusters per tile: the depth slices of the plain grid, 1..1024; depth-aware culling
+ *   refines each into up to 4; 'auto': 64, 32 while the automatic tiles are doubled for sparse lights (src/adaptive.js)
+ *   (default 'auto')
  * @property {number | null} [sliceNear] view depth where slice 0 ends; null: far/500 clamped to [near, 1000*near] (default null)
  * @property {number | 'auto'} [maxLightsPerCluster] record capacity, 1..`info.limits.maxLightsPerCluster` (4 ×
  *   MAX_ARRAY_TEXTURE_LAYERS − 3: at least 1,021 on every WebGL2 device); 'auto': 29 (one compaction pass), grown to hold
@@ -52,7 +53,7 @@ import { MAX_LIGHTS, maxCapacity } from '../passes/layout.js';
 
 /** Every option and its default (frozen). @type {Readonly<Required<ClusteredLightingOptions>>} */
 export const DEFAULT_OPTIONS = Object.freeze({
-  maxLights: 1024, tileSize: 'auto', slices: 64, sliceNear: null, maxLightsPerCluster: 'auto', maskFormat: 'auto', occupancy: true, checkErrors: false, gpuTimers: false, depthCulling: 'auto', lodPixels: 0, preserveState: 'bindings', culling: 'gpu',
+  maxLights: 1024, tileSize: 'auto', slices: 'auto', sliceNear: null, maxLightsPerCluster: 'auto', maskFormat: 'auto', occupancy: true, checkErrors: false, gpuTimers: false, depthCulling: 'auto', lodPixels: 0, preserveState: 'bindings', culling: 'gpu',
   lightOrder: 'spatial', memoryBudgetMB: 256,
 });
 
@@ -71,8 +72,8 @@ export function parseOptions(options, maxLayers) {
   if (o.sliceNear !== null) check.num('sliceNear', o.sliceNear, 0, Infinity, { minOpen: true });
   return {
     maxLights: check.int('maxLights', o.maxLights, 1, MAX_LIGHTS),
-    tileSize: o.tileSize === 'auto' ? /** @type {const} */ ('auto') : check.int('tileSize', o.tileSize, 1, 4096),
-    slices: check.int('slices', o.slices, 1, 1024),
+    tileSize: check.intOrAuto('tileSize', o.tileSize, 1, 4096),
+    slices: check.intOrAuto('slices', o.slices, 1, 1024),
     sliceNear: o.sliceNear,
     capacity: o.maxLightsPerCluster === 'auto' ? /** @type {const} */ ('auto') : capacityOption(o.maxLightsPerCluster, maxLayers),
     maskFormat: check.oneOf('maskFormat', o.maskFormat, /** @type {const} */ (['auto', 'rgba8', 'float'])),

@@ -2,11 +2,12 @@
 // light density (mean entries per non-empty cluster in the GPU's record statistics), with
 // hysteresis; a fixed tile size never moves.
 import { describe, expect, test } from 'vitest';
-import { DENSE_ABOVE, MIN_AUTO_CAPACITY, SPARSE_BELOW, autoTileSize, createGridController } from '../src/adaptive.js';
+import { AUTO_SLICES, DENSE_ABOVE, MIN_AUTO_CAPACITY, SPARSE_BELOW, autoTileSize, createGridController } from '../src/adaptive.js';
+import { READBACK_BUDGET_MS, STATS_EVERY, STATS_MOST_EVERY, statsInterval } from '../passes/stats.js';
 
 let frame = 0;
 /** Statistics with a mean of `mean` entries per non-empty cluster (a fullest cluster of `max`). @param {number} mean */
-const stats = (mean, nonEmpty = 1000, max = 4, overflowed = 0) => ({ maxPerCluster: max, pairs: Math.round(mean * nonEmpty), nonEmpty, overflowed, frame: frame++, layout: 0 });
+const stats = (mean, nonEmpty = 1000, max = 4, overflowed = 0) => ({ maxPerCluster: max, pairs: Math.round(mean * nonEmpty), nonEmpty, overflowed, frame: frame++, layout: 0, readbackMs: 0.3, every: STATS_EVERY });
 
 describe('automatic tile size', () => {
   test('doubles at once on a new viewport whose lights are sparse, and stays there inside the gap', () => {
@@ -104,5 +105,53 @@ describe('automatic tile size', () => {
     const fixed = createGridController({ tileSize: 16, capacity: 64, maxCapacity: 1000 });
     expect(fixed.adaptive).toBe(false);
     expect(createGridController({ tileSize: 'auto', capacity: 64, maxCapacity: 1000 }).adaptive).toBe(true); // the tile size needs the statistics
+  });
+});
+
+describe('automatic slices', () => {
+  test("'auto' slices halve while the automatic tiles are doubled; fixed slices, or fixed tiles, never move them", () => {
+    const g = createGridController({ tileSize: 'auto', slices: 'auto', capacity: 'auto', maxCapacity: 1000 });
+    g.forViewport(320, 180);
+    expect(g.slices).toBe(AUTO_SLICES);
+    expect(g.observe(stats(2.2))).toBe(true);
+    expect([g.tileSize, g.slices]).toEqual([30, AUTO_SLICES / 2]);
+    g.forViewport(1280, 720); // a new viewport keeps the doubling until its statistics say otherwise
+    expect([g.tileSize, g.slices]).toEqual([62, AUTO_SLICES / 2]);
+    expect(g.observe(stats(DENSE_ABOVE + 1))).toBe(true);
+    expect([g.tileSize, g.slices]).toEqual([31, AUTO_SLICES]);
+    const saved = g.save();
+    for (let k = 0; k < 8; k++) g.observe(stats(1, 1000, 4));
+    expect(g.slices).toBe(AUTO_SLICES / 2);
+    g.restore(saved);
+    expect([g.tileSize, g.slices]).toEqual([31, AUTO_SLICES]);
+    // at a 64 px viewport tile the doubling changes the slices alone
+    const big = createGridController({ tileSize: 'auto', slices: 'auto', capacity: 'auto', maxCapacity: 1000 });
+    big.forViewport(8192, 8192);
+    expect(big.observe(stats(1))).toBe(true);
+    expect([big.tileSize, big.slices]).toEqual([64, AUTO_SLICES / 2]);
+    const fixed = createGridController({ tileSize: 'auto', slices: 20, capacity: 'auto', maxCapacity: 1000 });
+    fixed.forViewport(320, 180);
+    expect(fixed.observe(stats(2.2))).toBe(true);
+    expect([fixed.tileSize, fixed.slices]).toEqual([30, 20]);
+    const tiles = createGridController({ tileSize: 16, slices: 'auto', capacity: 'auto', maxCapacity: 1000 });
+    tiles.forViewport(320, 180);
+    tiles.observe(stats(1));
+    expect([tiles.tileSize, tiles.slices]).toEqual([16, AUTO_SLICES]);
+  });
+});
+
+describe('the statistics readback cadence (passes/stats.js)', () => {
+  test('spaces the readbacks so that their round trips cost at most the budget a frame, within its bounds', () => {
+    expect(statsInterval(NaN)).toBe(STATS_EVERY); // no round trip timed yet
+    expect(statsInterval(0)).toBe(STATS_EVERY);
+    expect(statsInterval(0.4)).toBe(STATS_EVERY); // Chromium on an idle context: every 8th frame, as before
+    expect(statsInterval(1)).toBe(10); // Firefox at 256 plaza lights
+    expect(statsInterval(2.6)).toBe(26); // Firefox at 65,536
+    expect(statsInterval(100)).toBe(STATS_MOST_EVERY); // never slower than this, however slow
+    for (const ms of [0.85, 1, 1.7, 2.6, 3.1]) {
+      const n = statsInterval(ms);
+      expect(ms / n).toBeLessThanOrEqual(READBACK_BUDGET_MS + 1e-12); // within the budget
+      expect(ms / (n - 1)).toBeGreaterThan(READBACK_BUDGET_MS); // and no later than it needs
+    }
   });
 });

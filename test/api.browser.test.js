@@ -4,7 +4,7 @@ import { describe, expect, test } from 'vitest';
 import * as twgl from 'twgl.js';
 import { LIGHT_FLOATS, LIGHTS_PER_ROW, ShaderError, StateError, createClusteredLighting } from '../src/index.js';
 import { buildProgram } from '../gl/program.js';
-import { STATS_EVERY } from '../passes/stats.js';
+import { STATS_EVERY, statsInterval } from '../passes/stats.js';
 import { createTracker } from '../gl/tracker.js';
 import { sources } from '../glsl/manifest.js';
 import { plazaLights, plazaMesh } from '../scenes/plaza.js';
@@ -100,16 +100,26 @@ describe('update()', () => {
     expect(used).toEqual(['clientWaitSync', 'fenceSync', 'getBufferSubData', 'readPixels']);
     // At most one readback every STATS_EVERY frames (taking it is a round trip to the GPU process,
     // passes/stats.js); fewer where a fence signals late.
+    // The cadence stretches with the round trip's cost (statsInterval): each gap is at least the
+    // one asked for by the statistics in hand when the readback that ends it started.
     /** @type {number[]} */ const started = [];
-    for (let f = 0; f < 240 && started.length < 3; f++) { // (a fence can take hundreds of ms to report here)
+    /** @type {number[]} */ const asked = [];
+    for (let f = 0; f < 400 && started.length < 3; f++) { // (a fence can take hundreds of ms to report here)
       const before = w.calls.get('readPixels') || 0;
       const c = camera({ eye: [1 + f * 0.01, 12, 40], target: [0, 0, 0], aspect: W / H });
       cl.update({ view: c.view, projection: c.projection });
-      if ((w.calls.get('readPixels') || 0) > before) started.push(f);
+      if ((w.calls.get('readPixels') || 0) > before) { started.push(f); asked.push(cl.info.stats.every); }
       await new Promise((r) => setTimeout(r, 20));
     }
     expect(started.length).toBeGreaterThanOrEqual(2);
-    for (let k = 1; k < started.length; k++) expect(started[k] - started[k - 1]).toBeGreaterThanOrEqual(STATS_EVERY);
+    for (let k = 1; k < started.length; k++) {
+      expect(started[k] - started[k - 1]).toBeGreaterThanOrEqual(STATS_EVERY);
+      expect(started[k] - started[k - 1]).toBeGreaterThanOrEqual(asked[k]);
+    }
+    const { readbackMs, every } = cl.info.stats;
+    console.log(`statistics readback: ${readbackMs.toFixed(2)} ms a round trip (smoothed), every ${every} frames`);
+    expect(readbackMs).toBeGreaterThanOrEqual(0);
+    expect(every).toBe(statsInterval(readbackMs));
     expect(raw.getError()).toBe(raw.NO_ERROR);
     cl.dispose();
   });
@@ -165,7 +175,7 @@ describe('update()', () => {
     const perPass = (b.total - a.total) / (b.draws - a.draws);
     console.log(`compaction chain: ${a.draws} -> ${b.draws} draws, ${a.total} -> ${b.total} GL calls: ${perPass.toFixed(1)} calls per added pass`);
     expect(b.draws - a.draws).toBeGreaterThanOrEqual(9);
-    expect(perPass).toBeLessThanOrEqual(5); // bind the pass's framebuffer and state texture, its number, draw
+    expect(perPass).toBeLessThanOrEqual(3); // bind the pass's framebuffer and state texture, draw (the pass is the vertex range's)
   });
 
   test('nothing changed, nothing done: an unchanged frame makes no GL call at all', async () => {

@@ -125,10 +125,12 @@ describe('the automatic grid', () => {
       expect(cmp.examples).toEqual([]);
       expect(cmp.falseNegatives).toBe(0); // (GPU lists may hold a few extra pairs: float32 tests err outwards)
       expect(cmp.unordered).toBe(0);
-      sizes.push([cl.info.grid.tileSize, got.stats.meanPerNonEmpty]);
+      sizes.push([cl.info.grid.tileSize, got.stats.meanPerNonEmpty, cl.info.grid.slices, got.grid.slices]);
     }
-    console.log(`automatic tile size, ${w}x${h}: 32 plaza lights ${sizes[0][0]} px (${sizes[0][1].toFixed(1)} entries a non-empty cluster), 4,096: ${sizes[1][0]} px (${sizes[1][1].toFixed(1)})`);
+    console.log(`automatic tile size, ${w}x${h}: 32 plaza lights ${sizes[0][0]} px x ${sizes[0][2]} slices (${sizes[0][1].toFixed(1)} entries a non-empty cluster), 4,096: ${sizes[1][0]} px x ${sizes[1][2]} (${sizes[1][1].toFixed(1)})`);
     expect(sizes.map((v) => v[0])).toEqual([22, 11]);
+    expect(sizes.map((v) => v[2])).toEqual([32, 64]); // the automatic slices halve with the doubled tiles
+    expect(sizes.map((v) => v[3])).toEqual([32, 64]); // and the lists read back were made on that grid
     expect(gl.getError()).toBe(gl.NO_ERROR);
     cl.dispose();
   });

@@ -74,7 +74,7 @@ describe('playground', () => {
     expect(s.distinct).toBeGreaterThan(300);
     const st = await page.evaluate(() => /** @type {any} */ (window).__playground.state);
     expect([st.scene, st.lights, st.mode, st.view]).toEqual(['plaza', 2048, 'gpu', 'lit']);
-    expect([st.tile, st.slices, st.capacity]).toEqual([0, 64, 0]); // the library's defaults: automatic tile size and capacity
+    expect([st.tile, st.slices, st.capacity]).toEqual([0, 0, 0]); // the library's defaults: automatic tile size, slices and capacity
     // the stats panel fills in from the asynchronous readback
     await page.waitForFunction(() => /lights per cluster: mean [\d.]+/.test(document.getElementById('stats')?.textContent || ''), null, { timeout: 30_000 });
     expect(await page.locator('#stats').textContent()).toMatch(/GPU memory: .* = [\d.]+ MB/);
