@@ -23,10 +23,11 @@
 //              lights 15 px is as fast as any (Chromium 25.5 against 25.9-27.5 ms at 20-32 px, Firefox
 //              12.0-12.6 ms for all: one run).
 //              They go back above DENSE_ABOVE (measured on the doubled tiles: doubling raises
-//              the mean, 1.28x on the plaza at 256 lights, 1.41x with the slices halved too). A scene whose mean rises more than
-//              that gap allows (DENSE_ABOVE / SPARSE_BELOW) comes back at once, and the rise it
-//              showed is remembered for the viewport: the tiles double again only where the mean
-//              times that rise stays at or below DENSE_ABOVE, so the grid does not flap. With a
+//              the mean, 1.28x on the plaza at 256 lights, 1.41x with the slices halved too). A
+//              scene whose mean rises more than that gap allows (DENSE_ABOVE / SPARSE_BELOW)
+//              comes back at once, and the rise it showed is remembered for the viewport: the
+//              tiles double again only where the mean times that rise stays at or below
+//              DENSE_ABOVE, so the grid does not flap. With a
 //              fixed maxLightsPerCluster the tiles double only while the fullest cluster is at
 //              most half the capacity, and come back when a cluster overflows.
 //   slices     'auto': AUTO_SLICES (64), halved with the tiles where lights are sparse: a cluster
