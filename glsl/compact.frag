@@ -23,12 +23,12 @@
 #include "tiles"
 #include "records"
 
-uniform int clPassLayers; // record layers a pass writes: CL_PASS_LAYERS, or one fewer in a chain (compact.vert reads it and clState too)
+uniform int clPass;       // the pass of a chain (compact.vert reads these three too)
+uniform int clPassLayers; // record layers a pass writes: CL_PASS_LAYERS, or one fewer in a chain
 uniform highp usampler2D clState; // a chain's state after the pass before: (entries found, last light written)
 
 flat in ivec2 vTile;
 flat in int vTileIndex;
-flat in int vPass; // the pass of a chain (from compact.vert's vertex range)
 
 CL_RECORD_OUTPUTS
 
@@ -48,7 +48,6 @@ bool clCandidate(int i, vec4 slopes, vec2 depths) {
 }
 
 void main() {
-  int clPass = vPass;
   ivec2 at = ivec2(gl_FragCoord.xy) - clRecordTexel(vTileIndex, 0);
   int j = 2 * at.x + at.y;
   // This pass holds entries [kLo, kHi) (uint u = CL_RECORD_HEADER_UINTS + k, 4 uints a layer).

@@ -1,9 +1,7 @@
 #version 300 es
 // Pass compact, geometry: one quad per tile over the tile's record slots 0..n-1 (records.glsl:
 // ceil(n / 2) columns, two rows), n the tile's clusters (tiles.glsl), all tiles in one
-// non-instanced draw of six vertices each. A chain's passes draw from one vertex range each (drawArrays'
-// first = 6 tiles pass): the pass is gl_VertexID's, not a uniform's, so a pass of a chain costs the
-// CPU no uniform call (passes/compact.js).
+// non-instanced draw of six vertices each.
 // A tile without clusters, or without a light, draws nothing: compaction runs one fragment per
 // cluster that can hold a light, and costs nothing elsewhere; nor does a later pass of a chain
 // where the tile has nothing left.
@@ -15,18 +13,15 @@
 #include "maskQuad"
 
 uniform vec2 clTarget; // records texture size in texels
+uniform int clPass;        // the pass of a chain (compact.frag)
 uniform int clPassLayers;
 uniform highp usampler2D clState; // a chain's state after the pass before: (entries found, last light written)
 
 flat out ivec2 vTile;
 flat out int vTileIndex;
-flat out int vPass; // the pass of a chain (compact.frag)
 
 void main() {
-  int perPass = 6 * clGrid.x * clGrid.y;
-  int pass = gl_VertexID / perPass;
-  int t = (gl_VertexID - pass * perPass) / 6;
-  vPass = pass;
+  int t = gl_VertexID / 6;
   ivec2 tile = ivec2(t % clGrid.x, t / clGrid.x);
   vTile = tile;
   vTileIndex = t;
@@ -34,8 +29,8 @@ void main() {
   int n = clTileHasLights(tile) ? ti.n : 0;
   // A later pass of a chain draws only the tiles with a cluster whose part before was full: the
   // others have nothing left to walk (their state, not rewritten, keeps the count: compactCount.frag).
-  if (pass > 0 && n > 0) {
-    int kLo = clPartStart(pass, clPassLayers);
+  if (clPass > 0 && n > 0) {
+    int kLo = clPartStart(clPass, clPassLayers);
     bool more = false;
     for (int j = 0; j < n && !more; j++) more = int(texelFetch(clState, clRecordTexel(t, j), 0).x) >= kLo;
     if (!more) n = 0;

@@ -38,7 +38,7 @@ export function createCompactPass(gl, ctx) {
         CL_RECORD_ZERO: names.map((v) => `${v} = uvec4(0u);`).join(' '),
       },
     });
-    return { program, locs: frameLocations(gl, program, [...TEXTURES, 'clTarget', 'clPassLayers']) };
+    return { program, locs: frameLocations(gl, program, [...TEXTURES, 'clTarget', 'clPass', 'clPassLayers']) };
   }
   // both variants now: a store that gains or loses its spots switches without a compile in the frame
   const programs = { spots: buildCompact(true), points: buildCompact(false) };
@@ -115,12 +115,14 @@ export function createCompactPass(gl, ctx) {
       };
       const { program, locs } = spots ? programs.spots : programs.points;
       // One program for the whole chain, its uniforms and textures set once: a pass changes only
-      // the framebuffer, the state it reads and its vertex range (the pass is gl_VertexID's,
-      // compact.vert). A dense scene's chain is tens of passes, and each GL call is CPU time in
-      // the browser (some forty calls a pass once, three now: test/api.browser.test.js).
+      // the framebuffer, the state it reads and its number. A dense scene's chain is tens of
+      // passes, and each GL call is CPU time in the browser (some forty calls a pass once, four
+      // now: test/api.browser.test.js). The number stays a uniform: taken from gl_VertexID with
+      // drawArrays' first it would save a call, but ANGLE on D3D11 has left `first` out of
+      // gl_VertexID (KhronosGroup/WebGL issue 2770), which would make every pass pass 0.
       gl.useProgram(program);
       bind(locs, chain ? chain.state[1] : null);
-      gl.activeTexture(gl.TEXTURE0 + STATE_UNIT); // the unit whose binding the passes change
+      if (chain) gl.activeTexture(gl.TEXTURE0 + STATE_UNIT); // the unit whose binding the passes change
       passes.forEach((fb, p) => {
         gl.bindFramebuffer(gl.FRAMEBUFFER, fb);
         // Tiles without a light draw no quad: their clusters' counts must read 0.
@@ -129,7 +131,8 @@ export function createCompactPass(gl, ctx) {
         if (p === 1) gl.clearBufferuiv(gl.COLOR, l.passLayers - 1, [0, 0, 0, 0]);
         // pass p reads the state pass p - 1 wrote (pass 0 reads the other texture, unread; bound above)
         if (p > 0) gl.bindTexture(gl.TEXTURE_2D, /** @type {NonNullable<typeof chain>} */ (chain).state[(p + 1) & 1]);
-        gl.drawArrays(gl.TRIANGLES, 6 * l.tiles * p, 6 * l.tiles);
+        gl.uniform1i(locs.clPass, p);
+        gl.drawArrays(gl.TRIANGLES, 0, 6 * l.tiles);
       });
       if (chain) {
         gl.bindFramebuffer(gl.FRAMEBUFFER, chain.header);

@@ -8,9 +8,10 @@
 // a synchronous round trip to the GPU process even after the fence, in Chromium and Firefox alike
 // (0.35-0.41 ms on an idle context; 1.05 ms a frame in the benchmark, 256 plaza lights at
 // 320x180, where the pre-pass's draw was still queued before it; Firefox 1-2.6 ms a call, most
-// at 65,536 lights). The pass times each round trip and spaces the readbacks so that they cost
-// at most READBACK_BUDGET_MS a frame on average (statsInterval: up to STATS_MOST_EVERY frames
-// apart); otherwise the readback alone would make the CPU time of a frame grow with the scene.
+// at 65,536 lights). The pass times each round trip (smoothCost) and spaces the readbacks so
+// that they cost at most READBACK_BUDGET_MS a frame on average, up to STATS_MOST_EVERY frames
+// apart (statsInterval; a round trip over 3.2 ms then costs more); otherwise the readback alone
+// would make the CPU time of a frame grow with the scene.
 // A new layout (a resize, a new capacity) is measured at once, so the controller sees its own
 // decision without the wait.
 
@@ -39,6 +40,18 @@ export const READBACK_BUDGET_MS = 0.1;
 export function statsInterval(costMs) {
   if (!(costMs >= 0)) return STATS_EVERY; // (NaN: no clock reading yet)
   return Math.min(STATS_MOST_EVERY, Math.max(STATS_EVERY, Math.ceil(costMs / READBACK_BUDGET_MS - 1e-9)));
+}
+
+/**
+ * The smoothed round trip after one more of `tookMs` (`costMs` NaN: the first). 3/4 old, 1/4 new:
+ * one slow round trip (a busy moment) does not stretch the cadence alone, and a coarse clock
+ * (Firefox rounds performance.now() to a millisecond) averages out. The first is taken at most
+ * as what STATS_EVERY allows, so that one slow first readback (programs still warming up) does
+ * not stretch the next several gaps; a truly slow round trip is reached within a few readbacks.
+ * @param {number} costMs @param {number} tookMs
+ */
+export function smoothCost(costMs, tookMs) {
+  return Number.isNaN(costMs) ? Math.min(tookMs, STATS_EVERY * READBACK_BUDGET_MS) : 0.75 * costMs + 0.25 * tookMs;
 }
 
 /**
@@ -127,9 +140,7 @@ export function createStatsPass(gl, ctx) {
       const took = performance.now() - t0;
       gl.bindBuffer(gl.PIXEL_PACK_BUFFER, null);
       gl.deleteSync(pending.sync);
-      // Smoothed: one slow round trip (a busy moment) does not stretch the cadence alone, and a
-      // coarse clock (Firefox rounds performance.now() to a millisecond) averages out.
-      cost = Number.isNaN(cost) ? took : 0.75 * cost + 0.25 * took;
+      cost = smoothCost(cost, took);
       every = statsInterval(cost);
       latest = { maxPerCluster: out[0], pairs: out[1], nonEmpty: out[2], overflowed: out[3], frame: pending.frame, layout: pending.layout, readbackMs: cost, every };
       pending = null;

@@ -32,7 +32,7 @@ export function int(name, v, min, max) {
 export function intOrAuto(name, v, min, max) {
   if (v === 'auto') return 'auto';
   if (typeof v !== 'number' || !Number.isInteger(v) || v < min || v > max) {
-    throw new RangeError(`${name}=${show(v)}, must be 'auto' or an integer in ${min}..${max}`);
+    throw new RangeError(`${name}=${show(v)}, must be "auto" or an integer in ${min}..${max}`);
   }
   return v;
 }

@@ -3,7 +3,7 @@
 // hysteresis; a fixed tile size never moves.
 import { describe, expect, test } from 'vitest';
 import { AUTO_SLICES, DENSE_ABOVE, MIN_AUTO_CAPACITY, SPARSE_BELOW, autoTileSize, createGridController } from '../src/adaptive.js';
-import { READBACK_BUDGET_MS, STATS_EVERY, STATS_MOST_EVERY, statsInterval } from '../passes/stats.js';
+import { READBACK_BUDGET_MS, STATS_EVERY, STATS_MOST_EVERY, smoothCost, statsInterval } from '../passes/stats.js';
 
 let frame = 0;
 /** Statistics with a mean of `mean` entries per non-empty cluster (a fullest cluster of `max`). @param {number} mean */
@@ -133,6 +133,10 @@ describe('automatic slices', () => {
     fixed.forViewport(320, 180);
     expect(fixed.observe(stats(2.2))).toBe(true);
     expect([fixed.tileSize, fixed.slices]).toEqual([30, 20]);
+    const omitted = createGridController({ tileSize: 'auto', capacity: 'auto', maxCapacity: 1000 }); // slices left out: a fixed 64
+    omitted.forViewport(320, 180);
+    expect(omitted.observe(stats(2.2))).toBe(true);
+    expect([omitted.tileSize, omitted.slices]).toEqual([30, AUTO_SLICES]);
     const tiles = createGridController({ tileSize: 16, slices: 'auto', capacity: 'auto', maxCapacity: 1000 });
     tiles.forViewport(320, 180);
     tiles.observe(stats(1));
@@ -153,5 +157,20 @@ describe('the statistics readback cadence (passes/stats.js)', () => {
       expect(ms / n).toBeLessThanOrEqual(READBACK_BUDGET_MS + 1e-12); // within the budget
       expect(ms / (n - 1)).toBeGreaterThan(READBACK_BUDGET_MS); // and no later than it needs
     }
+  });
+
+  test('the round trip is smoothed, and a slow first one does not stretch the cadence alone', () => {
+    expect(smoothCost(NaN, 0.3)).toBe(0.3);
+    expect(smoothCost(NaN, 50)).toBe(STATS_EVERY * READBACK_BUDGET_MS); // capped: the first gap stays 8
+    expect(statsInterval(smoothCost(NaN, 50))).toBe(STATS_EVERY);
+    expect(smoothCost(1, 3)).toBeCloseTo(1.5, 12); // 3/4 old, 1/4 new
+    // a steady 2.6 ms round trip is reached within a few readbacks; one spike moves it a quarter
+    let c = NaN;
+    for (let k = 0; k < 12; k++) c = smoothCost(c, 2.6);
+    expect(c).toBeGreaterThan(2.5);
+    expect(statsInterval(c)).toBe(26);
+    let q = NaN;
+    for (let k = 0; k < 12; k++) q = smoothCost(q, 0.3);
+    expect(statsInterval(smoothCost(q, 5))).toBeLessThan(statsInterval(5));
   });
 });

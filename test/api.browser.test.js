@@ -124,6 +124,40 @@ describe('update()', () => {
     cl.dispose();
   });
 
+  test('a slow round trip spaces the readbacks out: the cadence follows its timed cost', async () => {
+    const { raw, w, cl } = countedSetup(1024);
+    // Every round trip made to take over 3 ms (a busy wait around the real call), as Firefox's
+    // take at 65,536 lights: the readbacks must come at most every ~30 frames, not every 8th.
+    const real = w.gl.getBufferSubData;
+    /** @type {any} */ (w.gl).getBufferSubData = (/** @type {any[]} */ ...a) => {
+      const t0 = performance.now();
+      while (performance.now() - t0 < 3) { /* busy */ }
+      return real(...a);
+    };
+    /** @type {number[]} */ const started = [];
+    /** @type {number[]} */ const asked = [];
+    for (let f = 0; f < 800 && started.length < 7; f++) {
+      const before = w.calls.get('readPixels') || 0;
+      const c = camera({ eye: [1 + f * 0.01, 12, 40], target: [0, 0, 0], aspect: W / H });
+      cl.update({ view: c.view, projection: c.projection });
+      if ((w.calls.get('readPixels') || 0) > before) { started.push(f); asked.push(cl.info.stats?.every ?? STATS_EVERY); }
+      // 20 ms a frame, as in the test above, where the fence signals within 8 frames: the gaps
+      // below are the cadence's, not the fence's (at 5 ms a frame the fence alone took 100+)
+      await new Promise((r) => setTimeout(r, 20));
+    }
+    const gaps = started.slice(1).map((v, k) => v - started[k]);
+    const { readbackMs, every } = cl.info.stats;
+    console.log(`slow statistics readback: ${readbackMs.toFixed(2)} ms smoothed, gaps ${gaps.join(', ')} frames, every ${every}`);
+    expect(started.length).toBe(7);
+    gaps.forEach((g, k) => expect(g).toBeGreaterThanOrEqual(asked[k + 1]));
+    expect(readbackMs).toBeGreaterThan(2); // the smoothed cost climbs towards the 3+ ms taken
+    expect(every).toBeGreaterThanOrEqual(STATS_EVERY * 2.5); // at most ~0.1 ms a frame
+    expect(gaps.at(-1)).toBeGreaterThanOrEqual(STATS_EVERY * 2.5);
+    expect(gaps[0]).toBeLessThan(gaps.at(-1)); // it starts at every 8th frame and stretches
+    expect(raw.getError()).toBe(raw.NO_ERROR);
+    cl.dispose();
+  });
+
   test('GL calls per frame do not grow with the light count when lights are unchanged', () => {
     const counts = {};
     for (const n of [1024, 16384, 65536]) {
@@ -175,7 +209,7 @@ describe('update()', () => {
     const perPass = (b.total - a.total) / (b.draws - a.draws);
     console.log(`compaction chain: ${a.draws} -> ${b.draws} draws, ${a.total} -> ${b.total} GL calls: ${perPass.toFixed(1)} calls per added pass`);
     expect(b.draws - a.draws).toBeGreaterThanOrEqual(9);
-    expect(perPass).toBeLessThanOrEqual(3); // bind the pass's framebuffer and state texture, draw (the pass is the vertex range's)
+    expect(perPass).toBeLessThanOrEqual(4); // bind the pass's framebuffer and state texture, its number, draw
   });
 
   test('nothing changed, nothing done: an unchanged frame makes no GL call at all', async () => {

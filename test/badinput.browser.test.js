@@ -86,7 +86,7 @@ test('bad construction: options, limits, contexts', () => {
     [() => createClusteredLighting(gl, { tileSz: 3 }), TypeError, /createClusteredLighting: unknown option "tileSz", allowed: maxLights, tileSize/],
     [() => createClusteredLighting(gl, { maxLights: 70000 }), RangeError, /maxLights=70000, must be an integer in 1..65536/],
     [() => createClusteredLighting(gl, { maxLightsPerCluster: 99999 }), RangeError, /maxLightsPerCluster=99999, must be an integer in 1..\d+ or "auto" \(this device: MAX_ARRAY_TEXTURE_LAYERS=\d+; info.limits.maxLightsPerCluster\)$/],
-    [() => createClusteredLighting(gl, { slices: 0 }), RangeError, /slices=0, must be 'auto' or an integer in 1\.\.1024/],
+    [() => createClusteredLighting(gl, { slices: 0 }), RangeError, /slices=0, must be "auto" or an integer in 1\.\.1024/],
     [() => createClusteredLighting(gl, { maskFormat: 'r32f' }), RangeError, /maskFormat="r32f", must be one of "auto", "rgba8", "float"/],
     [() => createClusteredLighting(gl, { occupancy: 'yes' }), TypeError, /occupancy="yes", must be true or false/],
     [() => createClusteredLighting(gl, { lightOrder: 'morton' }), RangeError, /lightOrder="morton", must be one of "spatial", "given"/],
