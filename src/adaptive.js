@@ -64,7 +64,7 @@ export function autoTileSize(w, h) {
  */
 export function createGridController(o) {
   const autoTile = o.tileSize === 'auto', autoCap = o.capacity === 'auto', autoSlices = o.slices === 'auto';
-  let tileSize = autoTile ? 8 : /** @type {number} */ (o.tileSize);
+  const firstTile = autoTile ? 8 : /** @type {number} */ (o.tileSize); // a fixed tile size, or base until the first viewport
   let capacity = autoCap ? MIN_AUTO_CAPACITY : /** @type {number} */ (o.capacity);
   let seen = -1, roomy = 0;
   // The viewport's automatic tile, whether the tiles are doubled (sparse lights), sparse
@@ -72,35 +72,32 @@ export function createGridController(o) {
   // decides at once, so that a new view does not run PATIENCE observations on the wrong grid).
   // rise: how much doubling raised the mean the last time it bounced back (1 until then), fine:
   // the mean that doubled the tiles.
-  let base = tileSize, coarse = false, sparse = 0, fresh = true, rise = 1, fine = 0;
-  const tileFor = () => (coarse ? Math.min(64, 2 * base) : base);
-  const slicesFor = () => (!autoSlices ? /** @type {number} */ (o.slices ?? AUTO_SLICES) : coarse ? AUTO_SLICES / 2 : AUTO_SLICES);
-  let slices = slicesFor();
+  // The tile size and the slices follow from these (tileNow, slicesNow): not kept apart.
+  let base = firstTile, coarse = false, sparse = 0, fresh = true, rise = 1, fine = 0;
+  const tileNow = () => (!autoTile ? firstTile : coarse ? Math.min(64, 2 * base) : base);
+  const slicesNow = () => (!autoSlices ? /** @type {number} */ (o.slices ?? AUTO_SLICES) : coarse ? AUTO_SLICES / 2 : AUTO_SLICES);
 
   return {
     /** Does the controller change the grid between resizes (and so need the record statistics)? */
     adaptive: autoCap || autoTile,
-    get tileSize() { return tileSize; },
+    get tileSize() { return tileNow(); },
     /** Depth slices (clusters per tile of the plain grid). */
-    get slices() { return slices; },
+    get slices() { return slicesNow(); },
     get capacity() { return capacity; },
     /** The controller's state, for restore(). */
-    save() { return { tileSize, slices, capacity, base, coarse, sparse, roomy, seen, fresh, rise, fine }; },
+    save() { return { capacity, base, coarse, sparse, roomy, seen, fresh, rise, fine }; },
     /**
      * Go back to a saved state (the grid chosen since could not be laid out).
-     * @param {{tileSize: number, slices: number, capacity: number, base: number, coarse: boolean, sparse: number, roomy: number, seen: number, fresh: boolean, rise: number, fine: number}} v
+     * @param {{capacity: number, base: number, coarse: boolean, sparse: number, roomy: number, seen: number, fresh: boolean, rise: number, fine: number}} v
      */
-    restore(v) { ({ tileSize, slices, capacity, base, coarse, sparse, roomy, seen, fresh, rise, fine } = v); },
+    restore(v) { ({ capacity, base, coarse, sparse, roomy, seen, fresh, rise, fine } = v); },
     /** The tile size for a new viewport size. @param {number} w @param {number} h */
     forViewport(w, h) {
-      if (autoTile) {
-        base = autoTileSize(w, h);
-        tileSize = tileFor();
-      }
+      if (autoTile) base = autoTileSize(w, h);
       seen = -1;
       fresh = true;
       rise = 1;
-      return tileSize;
+      return tileNow();
     },
     /**
      * Statistics of a recent frame (or null). Returns true when the tile size or the capacity changed.
@@ -111,6 +108,7 @@ export function createGridController(o) {
       seen = s.frame;
       let changed = false;
       if (autoTile) {
+        const tile0 = tileNow(), slices0 = slicesNow();
         const mean = s.nonEmpty > 0 ? s.pairs / s.nonEmpty : 0;
         const first = fresh;
         fresh = false;
@@ -125,10 +123,7 @@ export function createGridController(o) {
             if (mean > DENSE_ABOVE) rise = Math.max(rise, mean / Math.max(fine, 1)); // (fine 0: no light was in view)
           }
         }
-        const t = tileFor(), n = slicesFor();
-        if (t !== tileSize || n !== slices) { // (at a 64 px viewport tile only the slices change)
-          tileSize = t;
-          slices = n;
+        if (tileNow() !== tile0 || slicesNow() !== slices0) { // (at a 64 px viewport tile only the slices change)
           sparse = 0;
           changed = true;
         }

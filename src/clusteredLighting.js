@@ -232,7 +232,7 @@ export function createClusteredLighting(gl, options) {
           api.resize(gl.drawingBufferWidth, gl.drawingBufferHeight);
         }
         prepare = () => prepareFrame({
-          camera: cam, size, layout: /** @type {import('../passes/layout.js').Layout} */ (layout), tileSize: grids.tileSize, slices: /** @type {import('../passes/layout.js').Layout} */ (layout).slices, sliceNear: o.sliceNear,
+          camera: cam, size, layout: /** @type {import('../passes/layout.js').Layout} */ (layout), tileSize: grids.tileSize, sliceNear: o.sliceNear,
           lodPixels, origin: store.origin, count, spots: lights.spots, capacity: grids.capacity, cpu: culling === 'cpu', managed: managed.size > 0, uniforms,
         });
         p = prepare();

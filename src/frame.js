@@ -104,14 +104,14 @@ function fillUniforms(u, g, layout, view, count, depth) {
 /**
  * Prepare one update(): the grid, the uniforms (filled into `p.uniforms`), the change key and
  * the forward shader's features.
- * @param {{camera: CheckedCamera, size: number[], layout: import('../passes/layout.js').Layout, tileSize: number, slices: number,
+ * @param {{camera: CheckedCamera, size: number[], layout: import('../passes/layout.js').Layout, tileSize: number,
  *          sliceNear: number | null, lodPixels: number, origin: ArrayLike<number>, count: number, spots: boolean, capacity: number,
  *          cpu: boolean, managed: boolean, uniforms: import('../glsl/frameUniforms.js').FrameUniforms}} p managed: a
  *          program of createForwardProgram() is alive
  */
 export function prepareFrame(p) {
   const c = p.camera;
-  const grid = makeGrid({ width: p.size[0], height: p.size[1], tileSize: p.tileSize, slices: p.slices, near: c.near, far: c.far, sliceNear: p.sliceNear, projection: c.projection, lodPixels: p.lodPixels });
+  const grid = makeGrid({ width: p.size[0], height: p.size[1], tileSize: p.tileSize, slices: p.layout.slices, near: c.near, far: c.far, sliceNear: p.sliceNear, projection: c.projection, lodPixels: p.lodPixels });
   const view = mat4.translate(new Float64Array(16), /** @type {any} */ (c.view), /** @type {any} */ (p.origin));
   const u = p.uniforms;
   fillUniforms(u, grid, p.layout, view, p.count, c.depth);
