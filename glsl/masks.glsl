@@ -9,7 +9,9 @@
 // texture (the sliceLevels pass ORs them from level 0; levels.glsl reads them), each at its place
 // in the block.
 // Occupancy: bit j of group g is set when word 32g + j is non-zero, so loops skip empty words;
-// the slice occupancy covers every level.
+// the slice occupancy covers every level. A frame whose lights fill few words has none (the
+// occupancy pass does not run, passes/occupancy.js OCCUPANCY_MIN_WORDS; clMaskLayout.z is 0):
+// its loops take every active word.
 uniform highp sampler2D clTileMask;
 uniform highp sampler2D clSliceMask;
 uniform highp usampler2D clTileOcc;
@@ -57,17 +59,19 @@ vec4 clEncodeMask(uvec4 v) {
 // Which words of group g can hold lights of tile t and run c at level m.
 uint clGroupWords(ivec2 t, int m, int c, int g) {
 #if CL_OCCUPANCY
-  return texelFetch(clTileOcc, clAtlasTexel(g, clMaskLayout.z, clGrid.xy, t), 0).r &
-         texelFetch(clSliceOcc, clAtlasTexel(g, clMaskLayout.w, ivec2(CL_SLICE_BLOCK, 1), ivec2(clSliceLevelOffset(m) + c, 0)), 0).r;
-#else
+  if (clMaskLayout.z > 0) {
+    return texelFetch(clTileOcc, clAtlasTexel(g, clMaskLayout.z, clGrid.xy, t), 0).r &
+           texelFetch(clSliceOcc, clAtlasTexel(g, clMaskLayout.w, ivec2(CL_SLICE_BLOCK, 1), ivec2(clSliceLevelOffset(m) + c, 0)), 0).r;
+  }
+#endif
   int n = clCounts.y - 32 * g;
   return n >= 32 ? 0xFFFFFFFFu : (1u << uint(n)) - 1u;
-#endif
 }
 
 // Does tile t hold any light? (Without occupancy: assume so.)
 bool clTileHasLights(ivec2 t) {
 #if CL_OCCUPANCY
+  if (clMaskLayout.z == 0) return true;
   for (int g = 0; g < clCounts.z; g++) if (texelFetch(clTileOcc, clAtlasTexel(g, clMaskLayout.z, clGrid.xy, t), 0).r != 0u) return true;
   return false;
 #else

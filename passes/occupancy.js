@@ -1,8 +1,18 @@
 // Pass occupancy: summarise each mask atlas into one bit per non-empty word (R32UI, 32 words per
 // texel), so that compaction and the overflow fallback skip empty words instead of fetching
 // every word of every cluster. With `enabled: false` it keeps 1x1 placeholders and does nothing.
+// A frame whose lights fill at most OCCUPANCY_MIN_WORDS words does not run it (src/frame.js
+// writes 0 as the occupancy atlases' blocks per row, and glsl/masks.glsl then takes every word):
+// so few words leave little to skip, and each pass costs llvmpipe a fixed 0.1-0.2 ms (Firefox,
+// 256 plaza lights: the frame 7.1 -> 6.7 ms; docs/benchmark.md).
 
 import { buildProgram } from '../gl/program.js';
+
+/**
+ * Active mask words up to which a frame has no occupancy: the pass does not run and the loops
+ * take every word (glsl/masks.glsl).
+ */
+export const OCCUPANCY_MIN_WORDS = 3;
 import { bindTextures } from '../gl/textures.js';
 import { frameLocations } from './frame.js';
 import { passShell } from './fullscreen.js';

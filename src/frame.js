@@ -5,6 +5,7 @@
 import { mat4 } from 'gl-matrix';
 import * as check from './check.js';
 import { makeGrid, nearFarFromProjection, projectionParams } from './reference/grid.js';
+import { OCCUPANCY_MIN_WORDS } from '../passes/occupancy.js';
 
 /**
  * Up to this many lights (or up to the capacity, where no cluster can overflow) the forward
@@ -94,7 +95,9 @@ function fillUniforms(u, g, layout, view, count, depth) {
   u.clView.set(view);
   const words = Math.ceil(count / layout.bitsPerTexel);
   u.clCounts.set([count, words, Math.ceil(words / 32), g.lodPixels]);
-  u.clMaskLayout.set([layout.tileMask.perRow, layout.sliceMask.perRow, layout.tileOcc.perRow, layout.sliceOcc.perRow]);
+  // (occupancy blocks per row 0: no occupancy this frame, the lights fill few words: glsl/masks.glsl)
+  const occupied = words > OCCUPANCY_MIN_WORDS;
+  u.clMaskLayout.set([layout.tileMask.perRow, layout.sliceMask.perRow, occupied ? layout.tileOcc.perRow : 0, occupied ? layout.sliceOcc.perRow : 0]);
   u.clRecordLayout.set([layout.tilesPerRow, layout.tileColumns, layout.capacity, 0]);
   // Half a step of the depth buffer, and at least 8 float32 ulps at 1: a fragment's depth rebuilt
   // from its position differs from the rasterized one by a few ulps (glsl/tiles.glsl).

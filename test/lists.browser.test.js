@@ -5,7 +5,10 @@ import { compareLists, makeGrid, referenceCull, viewLights } from '../src/refere
 import { clusterCoords, clusterSlices, plainTile } from '../src/reference/grid.js';
 import { lightPartMask } from '../src/reference/bounds.js';
 import { TILE_PARTS } from '../passes/layout.js';
-import { camera, makeContext } from './helpers/gpu.js';
+import { OCCUPANCY_MIN_WORDS } from '../passes/occupancy.js';
+import { plazaLights, plazaMesh } from '../scenes/plaza.js';
+import { createSceneRenderer } from '../scenes/renderer.js';
+import { camera, compareImages, makeContext, renderPixels } from './helpers/gpu.js';
 import { randomScene } from './helpers/scenes.js';
 import { mulberry32 } from '../scenes/random.js';
 
@@ -117,6 +120,57 @@ describe('a chain of compaction passes, with and without spots, equals the refer
     // dense enough that records span several passes of 28 entries (pass 0: 29)
     expect(Math.min(...maxSeen)).toBeGreaterThan(capacity < 100 ? capacity : 4 * 28);
     cl.dispose();
+    expect(gl.getError()).toBe(gl.NO_ERROR);
+  });
+});
+
+// A frame whose lights fill at most OCCUPANCY_MIN_WORDS mask words has no occupancy: the pass
+// does not run and compaction, and the forward chunk's mask walk, take every word
+// (passes/occupancy.js). One instance goes from few lights to many and back (the occupancy
+// textures of the many must not be read for the few), each frame's lists against the reference
+// and, with a capacity of 3 (clusters over it walk the masks), its image against brute force.
+describe('few lights: no occupancy pass, the same lists and image', () => {
+  const W = 96, H = 64, TILE = 16, SLICES = 16;
+  // lights a mask word holds: 4 channels of 24 exact bits (float), of 8 (RGBA8) (glsl/masks.glsl)
+  test.each([{ maskFormat: 'float', perWord: 96 }, { maskFormat: 'rgba8', perWord: 32 }])('$maskFormat masks', async ({ maskFormat, perWord }) => {
+    const { gl } = makeContext(W, H);
+    const few = OCCUPANCY_MIN_WORDS * perWord - 5, many = 4 * OCCUPANCY_MIN_WORDS * perWord;
+    const cl = createClusteredLighting(gl, { maxLights: many, tileSize: TILE, slices: SLICES, maxLightsPerCluster: 3, maskFormat, checkErrors: true, gpuTimers: 'finish' });
+    expect(cl.maskFormat).toBe(maskFormat);
+    cl.resize(W, H);
+    const cam = camera({ eye: [0, 12, 40], target: [0, 0, 0], aspect: W / H });
+    const r = createSceneRenderer(gl, cl, plazaMesh());
+    try {
+      for (const n of [few, many, few]) {
+        const lights = plazaLights(n, { range: 6 });
+        cl.setLights(lights);
+        cl.update({ view: cam.view, projection: cam.projection });
+        expect(gl.getError()).toBe(gl.NO_ERROR);
+        // the passes that ran (gl.finish() brackets): occupancy only for many lights
+        // (the statistics pass runs in some frames only: passes/stats.js)
+        expect(Object.keys(cl.gpuTimes).filter((k) => !['frame', 'total', 'stats'].includes(k)).sort())
+          .toEqual(['compact', 'depthBounds', 'lightBounds', 'lightRaster', 'sliceLevels', 'upload', ...(n === few ? [] : ['occupancy'])].sort());
+        const got = await cl.readClusters();
+        const g = makeGrid({ width: W, height: H, tileSize: TILE, slices: SLICES, near: got.grid.near, far: got.grid.far, projection: cam.projection });
+        const ref = referenceCull(g, viewLights(cam.view, cl.packedLights, n));
+        const cmp = compareLists(ref, { ...got, capacity: cl.capacity });
+        expect(cmp.examples).toEqual([]);
+        expect(cmp.falseNegatives).toBe(0);
+        expect(cmp.unordered).toBe(0);
+        expect(got.stats.overflowed).toBeGreaterThan(0); // fragments there walk the masks
+        const clustered = renderPixels(gl, r, { viewProj: cam.viewProj, eye: cam.eye, mode: 0 });
+        const brute = renderPixels(gl, r, { viewProj: cam.viewProj, eye: cam.eye, mode: 1 });
+        const img = compareImages(clustered, brute);
+        console.log(`few lights (${maskFormat}, ${n}): ${JSON.stringify({ overflowed: got.stats.overflowed, ...img })}`);
+        expect(img.litFraction).toBeGreaterThan(0.2);
+        expect(img.maxDiff).toBeLessThanOrEqual(1);
+        expect(img.identicalFraction).toBeGreaterThanOrEqual(0.9999);
+        expect(gl.getError()).toBe(gl.NO_ERROR);
+      }
+    } finally {
+      r.dispose();
+      cl.dispose();
+    }
     expect(gl.getError()).toBe(gl.NO_ERROR);
   });
 });
