@@ -7,15 +7,15 @@
 // 256 plaza lights: the frame 7.1 -> 6.7 ms; docs/benchmark.md).
 
 import { buildProgram } from '../gl/program.js';
+import { bindTextures } from '../gl/textures.js';
+import { frameLocations } from './frame.js';
+import { passShell } from './fullscreen.js';
 
 /**
  * Active mask words up to which a frame has no occupancy: the pass does not run and the loops
  * take every word (glsl/masks.glsl).
  */
 export const OCCUPANCY_MIN_WORDS = 3;
-import { bindTextures } from '../gl/textures.js';
-import { frameLocations } from './frame.js';
-import { passShell } from './fullscreen.js';
 
 /**
  * @param {WebGL2RenderingContext} gl
