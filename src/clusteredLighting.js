@@ -277,8 +277,10 @@ export function createClusteredLighting(gl, options) {
 
     /**
      * GPU milliseconds per pass of a recent frame ({frame, upload, lightBounds, lightRaster,
-     * occupancy, compact, total}, and depthBounds with depth culling), or null: gpuTimers off, no
-     * timer extension, or no result yet. Frames that update() ran inside the application's own
+     * sliceLevels, occupancy, compact, stats, total}: the passes that ran, so depthBounds only
+     * with depth culling, occupancy only where the lights fill more than three mask words, stats
+     * only in the frames that take statistics), or null: gpuTimers off, no timer extension, or
+     * no result yet. Frames that update() ran inside the application's own
      * TIME_ELAPSED query are not timed (info.gpuTimersSkipped counts them).
      * @returns {Readonly<Record<string, number>> | null}
      */

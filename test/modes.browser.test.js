@@ -30,7 +30,11 @@ describe('culling "cpu"', () => {
     ['600 lights in one cluster (overflow)', Array.from({ length: 600 }, (_, i) => ({
       position: [0.3 * Math.sqrt(i / 600) * Math.cos(i * 2.4), 0.3 + 0.002 * i, 20 + 0.3 * Math.sqrt(i / 600) * Math.sin(i * 2.4)],
       range: 6, color: [0.02, 0.02, 0.01] })), camera({ eye: [0, 4, 30], target: [0, 0, 20], aspect: W / H })],
-  ])('%s: same records as the reference, same image as GPU culling and brute force', async (_, lights, cam) => {
+    // at most 3 mask words in either format: no occupancy pass, the uploaded masks walked word by word
+    ['90 lights in one cluster (overflow, no occupancy pass)', Array.from({ length: 90 }, (_, i) => ({
+      position: [0.3 * Math.sqrt(i / 90) * Math.cos(i * 2.4), 0.3 + 0.01 * i, 20 + 0.3 * Math.sqrt(i / 90) * Math.sin(i * 2.4)],
+      range: 6, color: [0.05, 0.05, 0.03] })), camera({ eye: [0, 4, 30], target: [0, 0, 20], aspect: W / H })],
+  ])('%s: same records as the reference, same image as GPU culling and brute force', async (name, lights, cam) => {
     const { gl } = makeContext(W, H);
     const cl = createClusteredLighting(gl, { maxLights: 2048, tileSize: 16, slices: 16, maxLightsPerCluster: 30, checkErrors: true });
     cl.setLights(lights);
@@ -47,6 +51,7 @@ describe('culling "cpu"', () => {
     const cmp = compareLists(ref, { ...got, capacity: cl.capacity });
     expect(cmp.falseNegatives).toBe(0);
     expect(cmp.extraPairs).toBe(0);
+    if (name.includes('overflow')) expect(got.stats.overflowed).toBeGreaterThan(0); // the masks uploaded and walked
     expect(compareImages(cpuImage, gpuImage).diffPixels).toBe(0);
     expect(compareImages(cpuImage, brute).diffPixels).toBe(0);
     expect(compareImages(cpuImage, brute).litFraction).toBeGreaterThan(0.05);

@@ -95,6 +95,7 @@ describe('CL_FOR_EACH_LIGHT walks what clBegin/clNext walk', () => {
   test.each([
     ['no depth, automatic capacity (its first frame overflows some clusters)', 1024, {}, false, false],
     ['no depth, capacity 4 (clusters over it walk the masks)', 1024, { maxLightsPerCluster: 4 }, false, false],
+    ['no depth, 283 lights in 3 float mask words (no occupancy pass: the walk takes every word), capacity 4', 283, { maxLightsPerCluster: 4, maskFormat: 'float' }, false, false],
     ['depth pre-pass, glass in front of it (no list: the masks), hidden fragments, capacity 8', 1024, { maxLightsPerCluster: 8 }, true, false],
     ['the variant without the mask walk (64 lights, capacity 64: every light where no list serves)', 64, { maxLightsPerCluster: 64 }, true, true],
     ['the variant without the mask walk, clusters over the capacity (200 lights, capacity 4: every light there)', 200, { maxLightsPerCluster: 4 }, false, true],
