@@ -24,6 +24,7 @@ import { createPassTimers } from './timers.js';
  * @property {number} count lights 0..count-1 are culled
  * @property {import('./depthBounds.js').DepthInput | null} depth the scene's depth (depth-aware culling)
  * @property {number} widen the tiles' depths widened by this fraction each way (glsl/depthTiles.frag)
+ * @property {boolean} occupancy does the occupancy pass run (the lights fill more than passes/occupancy.js OCCUPANCY_MIN_WORDS words; the uniforms say so to the shaders)
  */
 
 /**
@@ -146,7 +147,7 @@ export function createPipeline(gl, tracker, o) {
         step('lightBounds', () => bounds.run(u, lights.texture(), frame.count));
         step('lightRaster', () => raster.run(u, bounds.texture, frame.count));
         step('sliceLevels', () => levels.run(u, raster.sliceMask));
-        if (u.clMaskLayout[2] > 0) step('occupancy', () => occupancy.run(u, raster.tileMask, raster.sliceMask, levels.texture, /** @type {any} */ (layout).fineSlices));
+        if (frame.occupancy) step('occupancy', () => occupancy.run(u, raster.tileMask, raster.sliceMask, levels.texture, /** @type {any} */ (layout).fineSlices));
         step('compact', () => compact.run(u, {
           tileMask: raster.tileMask, sliceMask: raster.sliceMask, sliceLevels: levels.texture, tileOcc: occupancy.tileOcc, sliceOcc: occupancy.sliceOcc,
           bounds: bounds.texture, tiles: depthPass.tiles,
@@ -173,7 +174,7 @@ export function createPipeline(gl, tracker, o) {
           upload(raster.sliceMask, l.sliceMask.width, l.sliceMask.height, gl.RGBA, mask.type, made.masks.slice);
         }
       });
-      if (made.masks && frame.uniforms.clMaskLayout[2] > 0) step('occupancy', () => occupancy.run(frame.uniforms, raster.tileMask, raster.sliceMask, levels.texture, l.fineSlices));
+      if (made.masks && frame.occupancy) step('occupancy', () => occupancy.run(frame.uniforms, raster.tileMask, raster.sliceMask, levels.texture, l.fineSlices));
       recordStats(frame.uniforms); // an automatic capacity follows the CPU's lists too
       frames++;
       timers.end();

@@ -83,6 +83,7 @@ export function checkCamera(camera, depthCulling) {
  * @param {import('./reference/grid.js').Grid} g @param {import('../passes/layout.js').Layout} layout
  * @param {ArrayLike<number>} view world (relative to the origin) to view, column-major
  * @param {number} count @param {import('../passes/depthBounds.js').DepthInput | null} depth
+ * @returns {boolean} does the frame have occupancy (its lights fill more than OCCUPANCY_MIN_WORDS words)?
  */
 function fillUniforms(u, g, layout, view, count, depth) {
   u.clGrid.set([g.tilesX, g.tilesY, g.slices, g.tileSize]);
@@ -102,6 +103,7 @@ function fillUniforms(u, g, layout, view, count, depth) {
   // Half a step of the depth buffer, and at least 8 float32 ulps at 1: a fragment's depth rebuilt
   // from its position differs from the rasterized one by a few ulps (glsl/tiles.glsl).
   u.clDepthParams.set([depth ? depth.clearDepth : 1, depth && depth.zeroToOne ? 1 : 0, Math.max(2 ** -((depth ? depth.bits : 16) + 1), 2 ** -21), depth && depth.skipHidden ? 1 : 0]);
+  return occupied;
 }
 
 /**
@@ -117,7 +119,7 @@ export function prepareFrame(p) {
   const grid = makeGrid({ width: p.size[0], height: p.size[1], tileSize: p.tileSize, slices: p.layout.slices, near: c.near, far: c.far, sliceNear: p.sliceNear, projection: c.projection, lodPixels: p.lodPixels });
   const view = mat4.translate(new Float64Array(16), /** @type {any} */ (c.view), /** @type {any} */ (p.origin));
   const u = p.uniforms;
-  fillUniforms(u, grid, p.layout, view, p.count, c.depth);
+  const occupancy = fillUniforms(u, grid, p.layout, view, p.count, c.depth);
   // Same camera, grid, lights and mode as the last frame: its lists are still right.
   const key = [...u.clGrid, ...u.clScreen, ...u.clSlicing, ...u.clProj, ...u.clProjZ, ...u.clView, ...u.clCounts, p.cpu ? 1 : 0];
   // The variant without the mask walk (ALL_WALK_LIGHTS), and its frames' widened depths (DEPTH_WIDEN).
@@ -125,7 +127,7 @@ export function prepareFrame(p) {
   const widen = overflow || !p.managed ? 0 : DEPTH_WIDEN;
   key.push(widen);
   /** @type {import('../passes/pipeline.js').Frame} */
-  const frame = { uniforms: u, clusters: grid.clusterCount, count: p.count, depth: c.depth, widen };
+  const frame = { uniforms: u, clusters: grid.clusterCount, count: p.count, depth: c.depth, widen, occupancy };
   return { grid, view, key, features: { spots: p.spots, overflow }, frame };
 }
 
