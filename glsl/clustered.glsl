@@ -3,8 +3,7 @@
 // CL_SPOTS 0 drops the spot cone code, CL_OVERFLOW 0 the mask walk (then a fragment that no
 // record serves, its cluster over the capacity or no list at its depth, see below, walks every
 // light instead: exact, slower).
-// Functions (fragCoord: gl_FragCoord.xy, the pixel the fragment is shaded at; with update()'s
-// skipHidden the chunk compares gl_FragCoord.z with the depth at that pixel, tiles.glsl clHidden):
+// Functions:
 //   vec3 clShade(ClSurface s)      lights of this fragment's cluster (GPU-made lists)
 //   vec3 clShadeAll(ClSurface s)   every light, in store order (the brute-force reference)
 //   vec3 clShadeAllPhysical(ClSurface s)  every light, inverse-square, no range (the physical reference)
@@ -70,7 +69,7 @@ ClCell clCellOf(vec2 fragCoord, vec3 position) {
   int f = clFineSliceOfDepth(d);
   // A point at or behind the eye (float rounding at the near plane) lies in no part's box (they
   // lie in front of it, records.glsl): it walks the masks.
-  return ClCell(t, f, d > 0.0 ? clClusterSlot(clTileOf(t), d, f) : -1, d, clPartOfPixel(t, p), d > 0.0 && clHidden(fragCoord, gl_FragCoord.z));
+  return ClCell(t, f, d > 0.0 ? clClusterSlot(clTileOf(t), d, f) : -1, d, clPartOfPixel(t, p), d > 0.0 && clHidden(fragCoord, d));
 }
 
 // The fragment's depth step in a record whose first texel is h.

@@ -34,6 +34,12 @@ vec2 clViewDepthsOf(float z) {
   return vec2(min(a, b), max(a, b));
 }
 
+// The farther of clViewDepthsOf(z): the depth-buffer value half a step towards the far side
+// (clProjZ.w: +1 where larger values lie farther, p23 < 0; -1 for reversed depth). The view
+// depth is monotonic in the value over [0, 1], and the near side never maps to 3e38, so this is
+// max(a, b) with one division instead of two (the forward chunk's clHidden).
+float clViewDepthFar(float z) { return clViewDepthOf(clamp(z + clProjZ.w * clDepthParams.z, 0.0, 1.0)); }
+
 // lo = 0: every fragment in front of the far plane finds its cluster (near-plane rounding included).
 ClTile clPlainTile() { return ClTile(0.0, 3.0e38, 0, clFineSlices() - 1, CL_REFINE_BITS, clGrid.z, false); }
 
@@ -84,25 +90,18 @@ int clClusterSlot(ClTile ti, float d, int f) {
   return (f >> ti.m) - (ti.s0 >> ti.m);
 }
 
-// Is a fragment shaded at pixel fragCoord (gl_FragCoord.xy) with window depth z
-// (gl_FragCoord.z) hidden by the opaque surface the depth shows at that pixel? It lies behind
-// that surface by more than a step of the depth's precision (two half steps, clDepthParams.z;
-// clProjZ.w: +1 where larger values lie farther, -1 for reversed depth), so the application's
-// pass, which draws that surface with depth testing, never shows it: it is drawn over, or fails
-// the depth test. The forward chunk then shades it with no light at all (the plaza's overdraw:
-// 38 % of its fragments; the forward pass 1.4x-1.75x faster at 4,096-16,384 lights,
-// docs/benchmark.md). The test compares window depths, as the depth test does: the same
-// rasterizer made both (invariant gl_Position), so the surface the depth holds finds itself
-// within the quantization of the depth, however far from the origin the world lies, and no view
-// depth is rebuilt (a division and a texel's worth of float32 error fewer than comparing view
-// depths: the forward pass 0.4 ms faster of 10.3 at 256 plaza lights in SwiftShader). Only where
-// update() said the depth may be read while shading (clDepthParams.w); never at a pixel without
-// geometry.
-bool clHidden(vec2 fragCoord, float z) {
+// Is a fragment at view depth d, shaded at pixel fragCoord, hidden by the opaque surface the
+// depth shows at that pixel? It lies beyond that surface's depths (clBeyond), so the
+// application's pass, which draws that surface with depth testing, never shows it: it is drawn
+// over, or fails the depth test. The forward chunk then shades it with no light at all (the
+// plaza's overdraw: 38 % of its fragments; the forward pass 1.4x-1.75x faster at 4,096-16,384
+// lights, docs/benchmark.md). Only where update() said the depth may be read while shading
+// (clDepthParams.w); never at a pixel without geometry.
+bool clHidden(vec2 fragCoord, float d) {
 #if CL_DEPTH_CULLING
   if (clDepthParams.w == 0.0) return false;
-  float zd = texelFetch(clDepth, ivec2(min(fragCoord, clScreen.xy - 0.5)), 0).r;
-  return zd != clDepthParams.x && clProjZ.w * (z - zd) > 2.0 * clDepthParams.z;
+  float z = texelFetch(clDepth, ivec2(min(fragCoord, clScreen.xy - 0.5)), 0).r;
+  return z != clDepthParams.x && clBeyond(d, clViewDepthFar(z));
 #else
   return false;
 #endif

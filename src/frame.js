@@ -91,7 +91,7 @@ function fillUniforms(u, g, layout, view, count, depth) {
   u.clSlicing.set([g.sliceNear, g.sliceScale, Math.log2(g.sliceNear), g.far]);
   u.clProj.set([g.proj.p00, g.proj.p11, g.proj.p02, g.proj.p12]);
   // The view's distance from the origin (glsl/tiles.glsl clBeyond's slack) and which way the
-  // depth-buffer value grows with distance (clHidden), once per frame, not per fragment.
+  // depth-buffer value grows with distance (clViewDepthFar), once per frame, not per fragment.
   u.clProjZ.set([g.proj.p22, g.proj.p23, Math.hypot(view[12], view[13], view[14]), g.proj.p23 < 0 ? 1 : -1]);
   u.clView.set(view);
   const words = Math.ceil(count / layout.bitsPerTexel);

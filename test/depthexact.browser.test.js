@@ -31,11 +31,53 @@ function shiftedPlaza(offset, o = {}) {
 }
 
 /**
+ * A depth-only draw of `mesh` whose vertex shader computes the same position as the scene
+ * renderer's but rounds it differently (the matrix's columns summed in the other order, no
+ * `invariant`), as an application's own depth program may: far from the origin its depths differ
+ * from the shading pass's by much more than a step of the depth buffer.
+ * @param {WebGL2RenderingContext} gl @param {{position: ArrayLike<number>}} mesh @param {ArrayLike<number>} viewProj
+ */
+function reorderedDepthDraw(gl, mesh, viewProj) {
+  const vs = `#version 300 es
+in vec3 position;
+uniform mat4 uViewProj;
+void main() { gl_Position = uViewProj[3] + uViewProj[2] * position.z + uViewProj[1] * position.y + uViewProj[0] * position.x; }`;
+  const fs = '#version 300 es\nprecision highp float;\nout vec4 o;\nvoid main() { o = vec4(0.0); }';
+  const program = /** @type {WebGLProgram} */ (gl.createProgram());
+  for (const [type, src] of [[gl.VERTEX_SHADER, vs], [gl.FRAGMENT_SHADER, fs]]) {
+    const sh = /** @type {WebGLShader} */ (gl.createShader(/** @type {number} */ (type)));
+    gl.shaderSource(sh, /** @type {string} */ (src));
+    gl.compileShader(sh);
+    gl.attachShader(program, sh);
+  }
+  gl.bindAttribLocation(program, 0, 'position');
+  gl.linkProgram(program);
+  expect(gl.getProgramParameter(program, gl.LINK_STATUS)).toBe(true);
+  const vao = gl.createVertexArray(), buf = gl.createBuffer();
+  gl.bindVertexArray(vao);
+  gl.bindBuffer(gl.ARRAY_BUFFER, buf);
+  gl.bufferData(gl.ARRAY_BUFFER, new Float32Array(mesh.position), gl.STATIC_DRAW);
+  gl.enableVertexAttribArray(0);
+  gl.vertexAttribPointer(0, 3, gl.FLOAT, false, 0, 0);
+  gl.bindVertexArray(null);
+  gl.bindBuffer(gl.ARRAY_BUFFER, null);
+  const count = mesh.position.length / 3;
+  return (/** @type {WebGL2RenderingContext} */ g) => {
+    g.useProgram(program);
+    g.uniformMatrix4fv(g.getUniformLocation(program, 'uViewProj'), false, Float32Array.from(viewProj));
+    g.bindVertexArray(vao);
+    g.drawArrays(g.TRIANGLES, 0, count);
+    g.bindVertexArray(null);
+  };
+}
+
+/**
  * Render the scene with and without depth-aware culling (the module's pre-pass): both images, the
  * brute-force image, and the lights walked per fragment in each.
  * @param {ReturnType<typeof shiftedPlaza>} s @param {boolean} [infinite]
+ * @param {boolean} [reordered] draw the pre-pass with reorderedDepthDraw instead of the renderer's depth program
  */
-function renderBoth(s, infinite = false) {
+function renderBoth(s, infinite = false, reordered = false) {
   const { gl } = makeContext(W, H);
   const camera = { view: s.view, projection: s.projection, ...(infinite ? { near: s.near, far: 150 } : {}) };
   /** @param {'off' | 'auto'} depthCulling */
@@ -48,7 +90,7 @@ function renderBoth(s, infinite = false) {
   const plain = make('off'), deep = make('auto');
   const rp = createSceneRenderer(gl, plain, s.mesh), rd = createSceneRenderer(gl, deep, s.mesh);
   plain.update(camera);
-  deep.update({ ...camera, depth: deep.depthPrepass(rd.drawDepth(s.viewProj)) });
+  deep.update({ ...camera, depth: deep.depthPrepass(reordered ? reorderedDepthDraw(gl, s.mesh, s.viewProj) : rd.drawDepth(s.viewProj)) });
   const f = { viewProj: s.viewProj, eye: s.eye };
   const images = { plain: renderPixels(gl, rp, { ...f, mode: 0 }), depth: renderPixels(gl, rd, { ...f, mode: 0 }), brute: renderPixels(gl, rd, { ...f, mode: 1 }) };
   const walked = { plain: walkedImage(gl, plain, s.mesh, s.viewProj, W, H), depth: walkedImage(gl, deep, s.mesh, s.viewProj, W, H) };
@@ -78,6 +120,25 @@ describe('depth-aware culling far from the origin, without setOrigin', () => {
     expect(plainVsBrute.litFraction).toBeGreaterThan(0.1);
     expect(depthVsBrute.diffPixels).toBe(plainVsBrute.diffPixels); // exact wherever the plain path is
     expect(depthVsBrute.diffPixels).toBe(0);
+    r.dispose();
+  });
+});
+
+// The hidden-fragment skip (depthPrepass's skipHidden, on by default; glsl/tiles.glsl clHidden)
+// compares the fragment's view depth, rebuilt from its position, with the view depth of the
+// pre-pass's texel at its pixel, beyond a slack of 2^-12 of the depth and the eye's distance from
+// the origin. A pre-pass program that rounds positions differently from the shading program puts
+// the visible surface itself a little behind its own depth; the slack keeps it lit. Measured while
+// writing this test: comparing window depths (gl_FragCoord.z against the texel) with a margin of
+// one depth step alone, the 1e5 and 1e6 images lost the light of 958 and 795 of 6,144 pixels.
+describe('a depth pre-pass that rounds positions differently from the shading pass', () => {
+  test.each([0, 1e5, 1e6])('world offset %d: the image equals brute force', (offset) => {
+    const r = renderBoth(shiftedPlaza(offset), false, true);
+    const cmp = compareImages(r.images.depth, r.images.brute);
+    console.log(`offset ${offset}, reordered depth program: depth vs brute ${cmp.diffPixels} px (lit ${(100 * cmp.litFraction).toFixed(1)} %)`);
+    expect(cmp.litFraction).toBeGreaterThan(0.1);
+    expect(cmp.diffPixels).toBe(0);
+    expect(r.gl.getError()).toBe(r.gl.NO_ERROR);
     r.dispose();
   });
 });

@@ -46,8 +46,8 @@ function walked(gl, cl, mesh, c = cam) {
 }
 
 // Reversed depth without clip control: z_ndc negated (near at depth 1, far at 0, p23 > 0), drawn
-// with GREATER (depthPrepass's reversed), so that clHidden compares window depths the other
-// way (glsl/tiles.glsl clHidden).
+// with GREATER (depthPrepass's reversed), so that clHidden takes the far side of a depth value
+// the other way (glsl/tiles.glsl clViewDepthFar).
 const flipZ = (/** @type {Float32Array} */ m) => m.map((v, k) => (k % 4 === 2 ? -v : v));
 const reversedCam = { ...cam, projection: flipZ(cam.projection), viewProj: flipZ(cam.viewProj) };
 
