@@ -36,6 +36,7 @@ function shiftedPlaza(offset, o = {}) {
  * `invariant`), as an application's own depth program may: far from the origin its depths differ
  * from the shading pass's by much more than a step of the depth buffer.
  * @param {WebGL2RenderingContext} gl @param {{position: ArrayLike<number>}} mesh @param {ArrayLike<number>} viewProj
+ * @returns {{draw: (g: WebGL2RenderingContext) => void, dispose: () => void}}
  */
 function reorderedDepthDraw(gl, mesh, viewProj) {
   const vs = `#version 300 es
@@ -44,12 +45,13 @@ uniform mat4 uViewProj;
 void main() { gl_Position = uViewProj[3] + uViewProj[2] * position.z + uViewProj[1] * position.y + uViewProj[0] * position.x; }`;
   const fs = '#version 300 es\nprecision highp float;\nout vec4 o;\nvoid main() { o = vec4(0.0); }';
   const program = /** @type {WebGLProgram} */ (gl.createProgram());
-  for (const [type, src] of [[gl.VERTEX_SHADER, vs], [gl.FRAGMENT_SHADER, fs]]) {
+  const shaders = [[gl.VERTEX_SHADER, vs], [gl.FRAGMENT_SHADER, fs]].map(([type, src]) => {
     const sh = /** @type {WebGLShader} */ (gl.createShader(/** @type {number} */ (type)));
     gl.shaderSource(sh, /** @type {string} */ (src));
     gl.compileShader(sh);
     gl.attachShader(program, sh);
-  }
+    return sh;
+  });
   gl.bindAttribLocation(program, 0, 'position');
   gl.linkProgram(program);
   expect(gl.getProgramParameter(program, gl.LINK_STATUS)).toBe(true);
@@ -62,12 +64,20 @@ void main() { gl_Position = uViewProj[3] + uViewProj[2] * position.z + uViewProj
   gl.bindVertexArray(null);
   gl.bindBuffer(gl.ARRAY_BUFFER, null);
   const count = mesh.position.length / 3;
-  return (/** @type {WebGL2RenderingContext} */ g) => {
-    g.useProgram(program);
-    g.uniformMatrix4fv(g.getUniformLocation(program, 'uViewProj'), false, Float32Array.from(viewProj));
-    g.bindVertexArray(vao);
-    g.drawArrays(g.TRIANGLES, 0, count);
-    g.bindVertexArray(null);
+  return {
+    draw(g) {
+      g.useProgram(program);
+      g.uniformMatrix4fv(g.getUniformLocation(program, 'uViewProj'), false, Float32Array.from(viewProj));
+      g.bindVertexArray(vao);
+      g.drawArrays(g.TRIANGLES, 0, count);
+      g.bindVertexArray(null);
+    },
+    dispose() {
+      gl.deleteProgram(program);
+      for (const sh of shaders) gl.deleteShader(sh);
+      gl.deleteVertexArray(vao);
+      gl.deleteBuffer(buf);
+    },
   };
 }
 
@@ -90,12 +100,13 @@ function renderBoth(s, infinite = false, reordered = false) {
   const plain = make('off'), deep = make('auto');
   const rp = createSceneRenderer(gl, plain, s.mesh), rd = createSceneRenderer(gl, deep, s.mesh);
   plain.update(camera);
-  deep.update({ ...camera, depth: deep.depthPrepass(reordered ? reorderedDepthDraw(gl, s.mesh, s.viewProj) : rd.drawDepth(s.viewProj)) });
+  const own = reordered ? reorderedDepthDraw(gl, s.mesh, s.viewProj) : null;
+  deep.update({ ...camera, depth: deep.depthPrepass(own ? own.draw : rd.drawDepth(s.viewProj)) });
   const f = { viewProj: s.viewProj, eye: s.eye };
   const images = { plain: renderPixels(gl, rp, { ...f, mode: 0 }), depth: renderPixels(gl, rd, { ...f, mode: 0 }), brute: renderPixels(gl, rd, { ...f, mode: 1 }) };
   const walked = { plain: walkedImage(gl, plain, s.mesh, s.viewProj, W, H), depth: walkedImage(gl, deep, s.mesh, s.viewProj, W, H) };
   expect(gl.getError()).toBe(gl.NO_ERROR);
-  return { gl, images, walked, plain, deep, dispose: () => { rp.dispose(); rd.dispose(); plain.dispose(); deep.dispose(); } };
+  return { gl, images, walked, plain, deep, dispose: () => { rp.dispose(); rd.dispose(); plain.dispose(); deep.dispose(); own?.dispose(); } };
 }
 
 /** Per fragment, lights walked with depth culling against without: how many fragments walk more. */
