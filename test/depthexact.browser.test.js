@@ -8,7 +8,8 @@ import { describe, expect, test } from 'vitest';
 import { mat4 } from 'gl-matrix';
 import { createClusteredLighting } from '../src/index.js';
 import { plazaLights, plazaMesh } from '../scenes/plaza.js';
-import { createSceneRenderer } from '../scenes/renderer.js';
+import * as twgl from 'twgl.js';
+import { createSceneRenderer, DEPTH_FRAG } from '../scenes/renderer.js';
 import { compareImages, glassOverOpaque, makeContext, renderPixels, walkedImage } from './helpers/gpu.js';
 
 const W = 96, H = 64;
@@ -43,40 +44,21 @@ function reorderedDepthDraw(gl, mesh, viewProj) {
 in vec3 position;
 uniform mat4 uViewProj;
 void main() { gl_Position = uViewProj[3] + uViewProj[2] * position.z + uViewProj[1] * position.y + uViewProj[0] * position.x; }`;
-  const fs = '#version 300 es\nprecision highp float;\nout vec4 o;\nvoid main() { o = vec4(0.0); }';
-  const program = /** @type {WebGLProgram} */ (gl.createProgram());
-  const shaders = [[gl.VERTEX_SHADER, vs], [gl.FRAGMENT_SHADER, fs]].map(([type, src]) => {
-    const sh = /** @type {WebGLShader} */ (gl.createShader(/** @type {number} */ (type)));
-    gl.shaderSource(sh, /** @type {string} */ (src));
-    gl.compileShader(sh);
-    gl.attachShader(program, sh);
-    return sh;
-  });
-  gl.bindAttribLocation(program, 0, 'position');
-  gl.linkProgram(program);
-  expect(gl.getProgramParameter(program, gl.LINK_STATUS)).toBe(true);
-  const vao = gl.createVertexArray(), buf = gl.createBuffer();
-  gl.bindVertexArray(vao);
-  gl.bindBuffer(gl.ARRAY_BUFFER, buf);
-  gl.bufferData(gl.ARRAY_BUFFER, new Float32Array(mesh.position), gl.STATIC_DRAW);
-  gl.enableVertexAttribArray(0);
-  gl.vertexAttribPointer(0, 3, gl.FLOAT, false, 0, 0);
-  gl.bindVertexArray(null);
-  gl.bindBuffer(gl.ARRAY_BUFFER, null);
-  const count = mesh.position.length / 3;
+  const p = twgl.createProgramInfo(gl, [vs, DEPTH_FRAG], { errorCallback: (m) => { throw new Error(m); } });
+  const buffers = twgl.createBufferInfoFromArrays(gl, { position: mesh.position });
+  const vao = twgl.createVertexArrayInfo(gl, p, buffers);
   return {
     draw(g) {
-      g.useProgram(program);
-      g.uniformMatrix4fv(g.getUniformLocation(program, 'uViewProj'), false, Float32Array.from(viewProj));
-      g.bindVertexArray(vao);
-      g.drawArrays(g.TRIANGLES, 0, count);
+      g.useProgram(p.program);
+      twgl.setBuffersAndAttributes(g, p, vao);
+      twgl.setUniforms(p, { uViewProj: viewProj });
+      twgl.drawBufferInfo(g, vao);
       g.bindVertexArray(null);
     },
     dispose() {
-      gl.deleteProgram(program);
-      for (const sh of shaders) gl.deleteShader(sh);
-      gl.deleteVertexArray(vao);
-      gl.deleteBuffer(buf);
+      gl.deleteProgram(p.program);
+      gl.deleteVertexArray(/** @type {WebGLVertexArrayObject} */ (vao.vertexArrayObject));
+      for (const b of Object.values(buffers.attribs || {})) gl.deleteBuffer(b.buffer);
     },
   };
 }
