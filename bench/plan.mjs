@@ -88,8 +88,9 @@ function gridOf(grid, scene, width) {
 /**
  * One group: the methods to interleave at one scene / light count / eps / resolution.
  * @param {{scene: string, lights: number, eps: number | null, width: number, height: number, tag: string}} g
- * @param {{grids?: string[], cpu?: boolean, brute?: boolean, engines?: string[], variants?: string[], threeVariants?: string[], split?: boolean}} m
- *   split: also the head with every pass and the forward draw between gl.finish() brackets (PASS_SPLIT)
+ * @param {{grids?: string[], cpu?: boolean, brute?: boolean, engines?: string[], variants?: string[], threeVariants?: string[], split?: boolean, retime?: boolean}} m
+ *   split: also the head with every pass and the forward draw between gl.finish() brackets (PASS_SPLIT);
+ *   retime: time the head and the peers again in a second page, each keeping its faster page (retimed)
  */
 function group(g, m) {
   /** @type {any[]} */ const cases = [];
@@ -106,7 +107,20 @@ function group(g, m) {
     cases.push({ ...g, page: e === PLAYCANVAS_ISQ ? 'playcanvas' : e, method: e, grid, skip: max !== undefined && g.lights > max ? `not run: three.js failed to link at ${max} lights (its uniforms hold every light)` : null });
   }
   for (const v of m.threeVariants || []) cases.push({ ...g, page: THREE_OURS, method: THREE_OURS, grid: gridOf('head', g.scene, g.width), variant: { name: v, ...THREE_VARIANTS[/** @type {keyof typeof THREE_VARIANTS} */ (v)] } });
-  return { key: `${g.tag}/${g.scene}/${g.lights}/${g.eps ?? 'scene'}/${g.width}x${g.height}`, ...g, cases, noReference: /** @type {string | null} */ (null) };
+  return { key: `${g.tag}/${g.scene}/${g.lights}/${g.eps ?? 'scene'}/${g.width}x${g.height}`, ...g, cases, noReference: /** @type {string | null} */ (null), retime: !!m.retime };
+}
+
+/**
+ * The rows a target judges, the head and the peers it is judged against, are timed again in a
+ * second page of their own (timing only: no reference, no lists, no image), and each keeps the
+ * frames of its faster page (bench/record.mjs fasterPage). In SwiftShader about one compiled
+ * program in four runs 30-50 % slower for its whole life, by chance, and which one changes from
+ * page to page (docs/benchmark.md "Noise between instances"), so one page's median can be a slow
+ * instance's; a peer's as well as ours. Every method so timed gets the same two chances.
+ * @param {{method: string, grid?: {name?: string} | null, variant?: any}} c a planned case
+ */
+export function retimed(c) {
+  return (c.method === 'gpu-clustered' && c.grid?.name === 'head' && !c.variant) || ['babylon', 'playcanvas', PLAYCANVAS_ISQ].includes(c.method);
 }
 
 /** The three.js adapter's method: three.js's renderer and material, the module's lists (bench/pages/threeOurs.js). */
@@ -147,7 +161,7 @@ function planFor(mode) {
   /** @type {any[]} */ const groups = [];
   if (mode === 'tiny') {
     const t = { scene: 'plaza', lights: 32, eps: 1 / 16, width: 128, height: 72, tag: 'tiny' };
-    groups.push(group(t, { grids: ['head', 'nodepth'], variants: [TUNED], split: true, cpu: true, brute: true, engines: ENGINES }));
+    groups.push(group(t, { grids: ['head', 'nodepth'], variants: [TUNED], split: true, cpu: true, brute: true, engines: ENGINES, retime: true }));
     groups.push(group({ ...t, scene: 'indoor', eps: null }, { grids: ['head'] }));
     groups.push(group({ ...t, scene: 'street', tag: 'skip' }, { variants: SKIP_ITEMS }));
     groups.push(group({ ...t, tag: 'three-state' }, { engines: [THREE_OURS], threeVariants: ['state restore'] }));
@@ -166,7 +180,7 @@ function planFor(mode) {
   }
   const counts = [256, 1024, 4096, 16384, 65536];
   for (const n of counts) {
-    const g = group({ scene: 'plaza', lights: n, eps: 1 / 16, ...R, tag: 'lights' }, { grids: ['head', 'nodepth', 'rgba8', 'old'], variants: [TUNED], cpu: true, brute: n <= 4096, engines: ENGINES });
+    const g = group({ scene: 'plaza', lights: n, eps: 1 / 16, ...R, tag: 'lights' }, { grids: ['head', 'nodepth', 'rgba8', 'old'], variants: [TUNED], cpu: true, brute: n <= 4096, engines: ENGINES, retime: true });
     groups.push(g);
   }
   // Brute force at 16,384 lights is ~80 s a frame at 320x180 here: measured at 160x90 instead, with ours beside it.
@@ -187,7 +201,7 @@ function planFor(mode) {
   groups.push(group({ scene: 'plaza', lights: 4096, eps: 1 / 16, ...R, tag: 'three-state' }, { engines: [THREE_OURS], threeVariants: ['state restore'] }));
   groups.push(group({ scene: 'plaza', lights: 4096, eps: 1 / 16, ...R, tag: 'grid' }, { grids: ['head', 't8', 't12', 't16', 't24', 't32', 's16', 's32', 's128', 'old'] }));
   // The headline light count at the canonical 1280x720 (no brute force: ~3 minutes a frame here).
-  const hd = group({ scene: 'plaza', lights: 4096, eps: 1 / 16, width: 1280, height: 720, tag: 'hd' }, { grids: ['head', 'nodepth'], variants: [TUNED], split: true, cpu: true, engines: ['babylon', 'playcanvas', PLAYCANVAS_ISQ] });
+  const hd = group({ scene: 'plaza', lights: 4096, eps: 1 / 16, width: 1280, height: 720, tag: 'hd' }, { grids: ['head', 'nodepth'], variants: [TUNED], split: true, cpu: true, engines: ['babylon', 'playcanvas', PLAYCANVAS_ISQ], retime: true });
   hd.noReference = 'no reference image at 1280x720 (the physical reference takes ~8 min there); see the 320x180 rows for errors';
   groups.push(hd);
   return { mode, groups, checkBuckets: false, protocol: { warmup: 10, frames: 40, minFrames: 5, budgetMs: 8000 } };

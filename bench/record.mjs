@@ -10,6 +10,24 @@ export function quantile(a, q) {
   return s[lo] + (s[hi] - s[lo]) * (i - lo);
 }
 
+/** What a page's timing of a method is made of (bench/pages/loop.js, and the GPU times of its measure step). */
+const TIMING = ['ms', 'cpuMs', 'warmupFrames', 'warmupMs', 'gpuMsByPass', 'gpuPassFrames', 'gpuTimerSamples'];
+
+/**
+ * A method timed in two pages (bench/plan.mjs retimed): the first page's result (it alone
+ * measured lists, counts and image) with the timing of whichever page had the lower median
+ * frame, and `timedPages` saying both medians and which was kept. A failed second page keeps the
+ * first's timing and says why.
+ * @param {any} first @param {any} second
+ */
+export function fasterPage(first, second) {
+  const m1 = quantile(first.ms || [], 0.5), m2 = second.failed ? null : quantile(second.ms || [], 0.5);
+  const useSecond = m1 !== null && m2 !== null && m2 < m1;
+  /** @type {any} */ const out = { ...first, timedPages: { msMedian: [m1, m2], kept: useSecond ? 2 : 1, ...(second.failed ? { secondFailed: second.failed } : {}) } };
+  if (useSecond) for (const k of TIMING) out[k] = second[k] ?? null;
+  return out;
+}
+
 /** The images of Babylon.js and three.js are comparable to ours (docs/plaza.md); PlayCanvas's are not. */
 export const NOT_COMPARABLE = {
   playcanvas: 'not comparable: PlayCanvas falls off as 1 - d/r (its inverse-squared option multiplies by 16) and its diffuse has no 1/pi, so its image is much brighter than the physical reference by construction',
@@ -43,6 +61,7 @@ export function makeRecord(c, r, g) {
     cpuMsPerFrame: quantile(cpu, 0.5), cpuMsP90: quantile(cpu, 0.9),
     gpuMsByPass: ok ? r.gpuMsByPass ?? null : null,
     gpuPassFrames: ok ? r.gpuPassFrames ?? null : null, // the timed frames each pass ran in (statistics: every 8th)
+    timedPages: ok ? r.timedPages ?? null : null, // timed in two pages, the faster kept (fasterPage)
     error, errorNote,
     culling: cul ? { evaluatedPerFragment: cul.evaluatedPerFragment, walkedPerFragment: cul.walkedPerFragment ?? null, reachingPerFragment: cul.reachingPerFragment, falsePositiveRatio: cul.falsePositiveRatio, falseNegatives: cul.falseNegatives, fragments: cul.fragments, bucketCheck: cul.bucketCheck } : null,
     cullingNote: cul ? (c.method === 'brute-force' ? 'brute force evaluates every light at every fragment' : null) : engine ? 'not measurable from outside the engine (no access to its per-fragment lists)' : 'not measured',

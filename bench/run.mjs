@@ -2,14 +2,15 @@
 // `npm run bench` [-- --quick | --tiny] [--browser chromium|firefox] [--out DIR] [--lib REV] [--only TAG] [--merge]
 // Builds the bench pages, drives one headless browser through the plan (plan.mjs): per group the
 // physically based reference first, then its methods interleaved frame by frame, a fresh browser
-// context per group. Prints progress, then a table; writes latest.json, latest.md and two SVG plots.
+// context per group; in the groups that retime, the head and the peers timed again in a second
+// page, each keeping its faster page (plan.mjs retimed). Prints progress, then a table; writes latest.json, latest.md and two SVG plots.
 import { execSync } from 'node:child_process';
 import fs from 'node:fs';
 import path from 'node:path';
 import { launch } from './browser.mjs';
 import { caseSeconds, clock } from './estimate.mjs';
-import { makePlan } from './plan.mjs';
-import { ENGINE_VERSIONS, makeRecord, validateResults } from './record.mjs';
+import { makePlan, retimed } from './plan.mjs';
+import { ENGINE_VERSIONS, fasterPage, makeRecord, validateResults } from './record.mjs';
 import { consoleTable, label, markdown, summarize } from './report.mjs';
 import { buildPages, librarySnapshot, ROOT, serve } from './serve.mjs';
 import { timeVsError, timeVsLights } from './svg.mjs';
@@ -69,7 +70,7 @@ export async function runBench(o) {
   for (const g of plan.groups) for (const c of g.cases) Object.assign(c, { id: id++, groupKey: g.key });
   const groups = plan.groups.map((g) => ({ ...g, cases: g.cases.filter((/** @type {any} */ c) => !c.skip) })).filter((g) => g.cases.length);
   const total = groups.reduce((s, g) => s + g.cases.length, 0);
-  const est = groups.map((g) => (g.noReference ? 0 : caseSeconds({ ...g, method: 'reference' }, plan.protocol, true)) + g.cases.reduce((/** @type {number} */ s, /** @type {any} */ c) => s + caseSeconds(c, plan.protocol, true), 0));
+  const est = groups.map((g) => (g.noReference ? 0 : caseSeconds({ ...g, method: 'reference' }, plan.protocol, true)) + g.cases.reduce((/** @type {number} */ s, /** @type {any} */ c) => s + caseSeconds(c, plan.protocol, true) + (g.retime && retimed(c) ? caseSeconds(c, plan.protocol, false) : 0), 0));
   console.log(`bench: ${o.mode} run, ${groups.length} groups, ${total} cases (${id - total} not run), methods interleaved frame by frame, browser ${o.browser}; estimate ${clock(est.reduce((a, b) => a + b, 0))}`);
   const snap = o.lib ? librarySnapshot(o.lib) : null;
   if (snap) console.log(`bench: library and scenes from commit ${snap.hash}`);
@@ -95,15 +96,26 @@ export async function runBench(o) {
       if (g.noReference) refNotes.set(g.key, g.noReference);
       const ts = Date.now();
       const caseName = (/** @type {number} */ k) => `  case ${done + 1 + k}/${total} ${label(g.cases[k])}`;
-      const onLog = (/** @type {string} */ line) => {
+      /** @param {number[]} at the group's case of each of the page's methods @param {string} what the measure step */
+      const pageLog = (at, what) => (/** @type {string} */ line) => {
         const m = /^(setup|measure) (\d+)(?: (.*))?$/.exec(line);
-        if (!m) console.log(line === 'timing' ? `  timing ${g.cases.length} method(s) interleaved (~${clock(est[gi] * scale)} for this group)` : `  ${line}`);
-        else if (m[1] === 'setup' && !m[3]) console.log(`${caseName(+m[2])}: setting up`);
-        else if (m[1] === 'setup' && m[3] !== 'done') console.log(`${caseName(+m[2])}: ${m[3]}`);
-        else if (m[1] === 'measure') console.log(`${caseName(+m[2])}: measuring (lists, culling counts, image error)`);
+        if (!m) console.log(line === 'timing' ? `  timing ${at.length} method(s) interleaved (~${clock(est[gi] * scale)} for this group)` : `  ${line}`);
+        else if (m[1] === 'setup' && !m[3]) console.log(`${caseName(at[+m[2]])}: setting up`);
+        else if (m[1] === 'setup' && m[3] !== 'done') console.log(`${caseName(at[+m[2]])}: ${m[3]}`);
+        else if (m[1] === 'measure') console.log(`${caseName(at[+m[2]])}: ${what}`);
       };
-      const r = await browser.runGroup(server.url, cfg, Math.max(300, 6 * est[gi]) * 1000, onLog);
-      if (r.failed && /closed|crash|disconnected|Target/i.test(r.failed)) { await browser.close(); browser = await launch(/** @type {any} */ (o.browser)); }
+      const relaunch = async (/** @type {any} */ r) => { if (r.failed && /closed|crash|disconnected|Target/i.test(r.failed)) { await browser.close(); browser = await launch(/** @type {any} */ (o.browser)); } };
+      const timeout = Math.max(300, 6 * est[gi]) * 1000;
+      const r = await browser.runGroup(server.url, cfg, timeout, pageLog(g.cases.map((/** @type {any} */ _, /** @type {number} */ k) => k), 'measuring (lists, culling counts, image error)'));
+      await relaunch(r);
+      // The rows a target judges, timed again in a page of their own; each keeps its faster page (plan.mjs retimed).
+      /** @type {number[]} */ const again = g.retime && !r.failed ? g.cases.flatMap((/** @type {any} */ c, /** @type {number} */ k) => (retimed(c) && r.methods[k] && !r.methods[k].failed ? [k] : [])) : [];
+      if (again.length) {
+        console.log(`  the head and the peers again, in a second page (timing only; each keeps its faster page)`);
+        const r2 = await browser.runGroup(server.url, { reference: null, methods: again.map((/** @type {number} */ k) => cfg.methods[k]), protocol: plan.protocol, measure: { image: false, counting: false } }, timeout, pageLog(again, 'GPU times (second page)'));
+        await relaunch(r2);
+        again.forEach((/** @type {number} */ k, /** @type {number} */ j) => { r.methods[k] = fasterPage(r.methods[k], r2.failed ? { failed: r2.failed } : r2.methods[j] || { failed: 'no result' }); });
+      }
       const took = (Date.now() - ts) / 1000;
       spent += took; spentEst += est[gi];
       info ||= r.info || null;
@@ -112,7 +124,8 @@ export async function runBench(o) {
         const m = r.failed ? { failed: `group failed: ${r.failed}` } : r.methods[k] || { failed: 'no result' };
         results.set(c.id, { ...m, consoleErrors: r.consoleErrors });
         const med = m.ms?.length ? [...m.ms].sort((a, b) => a - b)[m.ms.length >> 1] : null;
-        console.log(`${caseName(k)}: ${m.failed ? `FAILED (${m.failed})` : `${med >= 1000 ? `${(med / 1000).toFixed(2)} s` : `${med.toFixed(0)} ms`}/frame, median of ${m.ms.length}`}`);
+        const pages = m.timedPages ? ` (pages ${m.timedPages.msMedian.map((/** @type {number | null} */ x) => (x === null ? 'failed' : x.toFixed(1))).join(' / ')} ms: page ${m.timedPages.kept} kept)` : '';
+        console.log(`${caseName(k)}: ${m.failed ? `FAILED (${m.failed})` : `${med >= 1000 ? `${(med / 1000).toFixed(2)} s` : `${med.toFixed(0)} ms`}/frame, median of ${m.ms.length}${pages}`}`);
       });
       done += g.cases.length;
       console.log(`  group took ${clock(took)}`);
@@ -127,7 +140,7 @@ export async function runBench(o) {
     command: `npm run bench${o.mode === 'full' ? '' : ` -- --${o.mode}`}${o.browser !== 'chromium' ? ` --browser ${o.browser}` : ''}${o.only ? ` --only ${o.only}` : ''}`, mode: o.mode,
     browser: browserName, renderer: info?.renderer || 'unknown', userAgent: info?.userAgent || null,
     date: new Date(t0).toISOString(), commit: started.hash,
-    library: snap ? `src, passes, gl, glsl, scenes of commit ${snap.hash}` : `working tree${started.libraryDirty ? ' (with uncommitted changes)' : ''}`, durationS: Math.round((Date.now() - t0) / 1000), interleaving: 'frame by frame: every method of a group in its own context in one page, round-robin', protocol: plan.protocol,
+    library: snap ? `src, passes, gl, glsl, scenes of commit ${snap.hash}` : `working tree${started.libraryDirty ? ' (with uncommitted changes)' : ''}`, durationS: Math.round((Date.now() - t0) / 1000), interleaving: 'frame by frame: every method of a group in its own context in one page, round-robin; where a group retimes (the plaza light sweep, 1280x720), the head and the peers again in a second page, each keeping its faster page (timedPages)', protocol: plan.protocol,
     engines: { ...ENGINE_VERSIONS }, machine: `${(await import('node:os')).cpus().length} cores, no GPU (software WebGL)`,
     cases,
   };

@@ -8,13 +8,13 @@ import os from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { describe, expect, it } from 'vitest';
-import { makePlan, PASS_SPLIT, SKIP_ITEMS } from '../bench/plan.mjs';
+import { makePlan, PASS_SPLIT, retimed, SKIP_ITEMS } from '../bench/plan.mjs';
 import { parseArgs as profileArgs } from '../bench/profile.mjs';
 import { selectGroups } from '../bench/run.mjs';
 import { spatialOrder } from '../bench/pages/scene.js';
 import { plazaLights } from '../scenes/plaza.js';
 import { forwardFragment } from '../scenes/renderer.js';
-import { validateResults } from '../bench/record.mjs';
+import { fasterPage, quantile, validateResults } from '../bench/record.mjs';
 
 const ROOT = fileURLToPath(new URL('..', import.meta.url));
 
@@ -39,6 +39,17 @@ describe('bench (tiny run, Chromium)', () => {
         if (c.culling.bucketCheck) expect(c.culling.bucketCheck.mismatchedPixels).toBe(0);
       }
     }
+    // The tiny plaza group retimes: the head and the peers timed in a second page too, each
+    // row's median that of the page it kept; the rest timed once.
+    for (const c of res.cases.filter((/** @type {any} */ c) => c.group.startsWith('tiny/plaza/'))) {
+      if (!retimed(c)) { expect(c.timedPages, `${c.method} ${c.grid?.name}`).toBeNull(); continue; }
+      const p = c.timedPages;
+      expect(p?.msMedian, `${c.method} timed twice`).toHaveLength(2);
+      expect(p.msMedian.every((/** @type {number} */ x) => x > 0), c.method).toBe(true);
+      expect(c.msMedian, c.method).toBe(p.msMedian[p.kept - 1]);
+      expect(c.msMedian, c.method).toBe(Math.min(...p.msMedian));
+    }
+    expect(res.cases.filter((/** @type {any} */ c) => c.timedPages).map((/** @type {any} */ c) => c.method).sort()).toEqual(['babylon', 'gpu-clustered', 'playcanvas', 'playcanvas-isq']);
     // The pass split variant times every pass and the forward draw between gl.finish() brackets,
     // in any browser: the culling share where there are no timer queries.
     const split = res.cases.find((/** @type {any} */ c) => c.variant?.name === PASS_SPLIT);
@@ -59,6 +70,35 @@ describe('bench (tiny run, Chromium)', () => {
     expect(fs.readFileSync(path.join(out, 'latest.md'), 'utf8')).toMatch(/Skip what a scene[\s\S]*\| scene \| lights \|/);
     fs.rmSync(out, { recursive: true, force: true });
   }, 300_000);
+});
+
+describe('a method timed in two pages (bench/record.mjs fasterPage)', () => {
+  const page = (/** @type {number[]} */ ms, /** @type {number} */ gpu) => ({ ms, cpuMs: ms.map((x) => x / 10), warmupFrames: 3, gpuMsByPass: { forward: gpu }, culling: { falseNegatives: 0 } });
+  it('keeps the timing of the page with the lower median and the first page\'s measurements', () => {
+    const first = { ...page([12, 10, 11], 7), error: { maxAbs: 0.1 } }, second = page([9, 8, 30], 5);
+    const r = fasterPage(first, second);
+    expect(r.ms).toEqual([9, 8, 30]);
+    expect(r.gpuMsByPass).toEqual({ forward: 5 });
+    expect(r.error).toEqual({ maxAbs: 0.1 }); // measured in the first page only
+    expect(r.timedPages).toEqual({ msMedian: [11, 9], kept: 2 });
+    expect(quantile(r.ms, 0.5)).toBe(9);
+    const same = fasterPage(first, page([11, 11, 11], 9)); // a tie keeps the first
+    expect(same.ms).toEqual(first.ms);
+    expect(same.timedPages.kept).toBe(1);
+  });
+  it('a failed second page keeps the first page\'s timing and says why', () => {
+    const first = page([12, 10, 11], 7);
+    const r = fasterPage(first, { failed: 'Error: context lost' });
+    expect(r.ms).toBe(first.ms);
+    expect(r.timedPages).toEqual({ msMedian: [11, null], kept: 1, secondFailed: 'Error: context lost' });
+  });
+  it('the plan retimes the plaza light sweep and 1280x720, and there the head and the peers only', () => {
+    const groups = makePlan('full', 'chromium').groups;
+    expect(groups.filter((g) => g.retime).map((g) => g.key)).toEqual([...[256, 1024, 4096, 16384, 65536].map((n) => `lights/plaza/${n}/0.0625/320x180`), 'hd/plaza/4096/0.0625/1280x720']);
+    const hd = groups.find((g) => g.tag === 'hd');
+    expect(hd?.cases.filter(retimed).map((c) => c.method)).toEqual(['gpu-clustered', 'babylon', 'playcanvas', 'playcanvas-isq']);
+    expect(hd?.cases.filter(retimed)[0].grid.name).toBe('head');
+  });
 });
 
 describe('bench command lines', () => {
