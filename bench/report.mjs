@@ -9,6 +9,14 @@ const HEAD = (/** @type {any} */ c) => c.method === 'gpu-clustered' && c.grid?.n
 /** Ours with the general chunk as well (plan.mjs TUNED). */
 const TUNED_CASE = (/** @type {any} */ c) => c.method === 'gpu-clustered' && c.variant?.name === 'general chunk';
 const ok = (/** @type {any} */ c) => c && !c.failed && c.msMedian != null;
+/** The median of a case's first page (where it was timed beside every method of its group). @param {any} c */
+const firstPage = (c) => c.timedPages?.msMedian?.[0] ?? c.msMedian;
+/**
+ * Case c's time over base's, like with like: the kept medians where both were timed in two pages
+ * (plan.mjs retimed), else the first page's, where the rows timed once ran beside the other.
+ * @param {any} c @param {any} base
+ */
+export const timeOver = (c, base) => (c.timedPages && base.timedPages ? c.msMedian / base.msMedian : firstPage(c) / firstPage(base));
 const f = (/** @type {number | null | undefined} */ v, d = 1) => (v == null || !Number.isFinite(v) ? '-' : v.toFixed(d));
 const ms = (/** @type {any} */ v) => (v == null ? '-' : v >= 1000 ? `${(v / 1000).toFixed(2)} s` : `${v.toFixed(0)} ms`);
 const epsName = (/** @type {number | null} */ e) => (e ? `1/${Math.round(1 / e)}` : 'scene');
@@ -28,10 +36,10 @@ export function summarize(r) {
     const cs = cases.filter((/** @type {any} */ c) => c.group === g), ours = cs.find(HEAD);
     if (!ok(ours)) return null;
     /** @type {Record<string, number | null>} */ const vs = {};
-    for (const c of cs) if (c !== ours && ok(c) && !(c.method === 'gpu-clustered')) vs[c.method] = c.msMedian / ours.msMedian;
+    for (const c of cs) if (c !== ours && ok(c) && !(c.method === 'gpu-clustered')) vs[c.method] = timeOver(c, ours);
     const tuned = cs.find(TUNED_CASE);
     /** @type {Record<string, number | null>} */ const vsTuned = {};
-    if (ok(tuned)) for (const c of cs) if (ok(c) && c.method !== 'gpu-clustered') vsTuned[c.method] = c.msMedian / tuned.msMedian;
+    if (ok(tuned)) for (const c of cs) if (ok(c) && c.method !== 'gpu-clustered') vsTuned[c.method] = timeOver(c, tuned);
     return { group: g, tag: ours.tag, scene: ours.scene, lights: ours.lights, eps: ours.eps, width: ours.width, height: ours.height, oursMs: ours.msMedian, tunedMs: ok(tuned) ? tuned.msMedian : null, slowerBy: vs, slowerThanTunedBy: vsTuned };
   }).filter(Boolean));
   const at = (/** @type {string} */ scene, /** @type {number} */ n, w = 320) => ratios.find((x) => (x.tag === 'lights' || x.tag === 'tiny') && x.scene === scene && x.lights === n && x.eps === 1 / 16 && x.width === w);
@@ -174,7 +182,7 @@ export function markdown(r) {
   const s = r.summary, t = s.targets, L = [];
   L.push(`Made by \`${r.command}\` on ${r.date.slice(0, 10)} at commit \`${r.commit.slice(0, 12)}\` (library: ${r.library || 'working tree'}), ${r.browser}, renderer **${r.renderer}** (software), ${r.machine}, in ${(r.durationS / 60).toFixed(1)} min.`);
   for (const m of r.merged || []) L.push(`Groups ${m.groups.map((/** @type {string} */ g) => `\`${g}\``).join(', ')} re-measured by \`${m.command} --merge\` on ${m.date.slice(0, 10)} at commit \`${m.commit.slice(0, 12)}\` (${m.browser}, ${(m.durationS / 60).toFixed(1)} min).`);
-  L.push(`Every number below is a median of timed frames (each ended by a 1-pixel readPixels) at the resolution in its row; the methods of one scene, light count, cut-off and size ran in one page, each in its own WebGL context, interleaved frame by frame (A B C A B C ...). ${r.cases.some((/** @type {any} */ c) => c.timedPages) ? `In the groups that retime (the plaza light sweep and 1280x720 in a full run) the head and the peers were timed again in a second page of their own, and each row keeps its faster page (the case's \`timedPages\` in latest.json has both medians): in SwiftShader about one compiled program in four runs slower for its whole life, by chance (docs/benchmark.md, "Noise between instances"). ` : ''}Software rendering makes absolute times meaningless: read the ratios.`, '');
+  L.push(`Every number below is a median of timed frames (each ended by a 1-pixel readPixels) at the resolution in its row; the methods of one scene, light count, cut-off and size ran in one page, each in its own WebGL context, interleaved frame by frame (A B C A B C ...). ${r.cases.some((/** @type {any} */ c) => c.timedPages) ? `In the groups that retime (the plaza light sweep and 1280x720 in a full run) the head and the peers were timed again in a second page of their own, and each row keeps its faster page (the case's \`timedPages\` in latest.json has both medians; a ratio between two such rows takes the kept medians, a ratio with a row timed once the first page's, beside which it ran): in SwiftShader about one compiled program in four runs slower for its whole life, by chance (docs/benchmark.md, "Noise between instances"). ` : ''}Software rendering makes absolute times meaningless: read the ratios.`, '');
   L.push('| target | measured | met |', '|---|---|---|');
   if (t.bruteForce20x) L.push(`| ours >= 20x faster than brute force (${t.bruteForce20x.at}) | ${f(t.bruteForce20x.ratio)}x | ${t.bruteForce20x.met ? 'yes' : t.bruteForce20x.met === false ? '**no**' : 'not measured'} |`);
   for (const e of t.fasterThanEngines) {
@@ -264,7 +272,7 @@ function headline(r) {
       const c = cs.find((/** @type {any} */ x) => x.lights === n && rowName(x) === name);
       if (!c) return '-';
       if (c.failed) return /not run|not supported|link/.test(c.failed) ? (/link/.test(c.failed) ? 'fails to link' : 'not supported') : 'failed';
-      const o = ours(n), ratio = o && ok(o) && c !== o ? ` (${f(c.msMedian / o.msMedian, 2)}x)` : '';
+      const o = ours(n), ratio = o && ok(o) && c !== o ? ` (${f(timeOver(c, o), 2)}x)` : '';
       return `${ms(c.msMedian)}${ratio}${c.lightsUsed != null && c.lightsUsed !== c.lights ? `, ${c.lightsUsed} lights used` : ''}`;
     });
     L.push(`| ${any.engine || name} | ${cells.join(' | ')} |`);

@@ -15,6 +15,7 @@ import { spatialOrder } from '../bench/pages/scene.js';
 import { plazaLights } from '../scenes/plaza.js';
 import { forwardFragment } from '../scenes/renderer.js';
 import { fasterPage, quantile, validateResults } from '../bench/record.mjs';
+import { timeOver } from '../bench/report.mjs';
 
 const ROOT = fileURLToPath(new URL('..', import.meta.url));
 
@@ -91,6 +92,15 @@ describe('a method timed in two pages (bench/record.mjs fasterPage)', () => {
     const r = fasterPage(first, { failed: 'Error: context lost' });
     expect(r.ms).toBe(first.ms);
     expect(r.timedPages).toEqual({ msMedian: [11, null], kept: 1, secondFailed: 'Error: context lost' });
+  });
+  it('ratios take like with like: kept medians between two retimed rows, first pages with a row timed once', () => {
+    const head = { msMedian: 10, timedPages: { msMedian: [12, 10], kept: 2 } };
+    const peer = { msMedian: 14, timedPages: { msMedian: [14, 15], kept: 1 } };
+    const once = { msMedian: 18 }; // timed in the first page only, beside the head's 12 ms
+    expect(timeOver(peer, head)).toBeCloseTo(1.4, 12);
+    expect(timeOver(once, head)).toBeCloseTo(1.5, 12);
+    expect(timeOver(peer, once)).toBeCloseTo(14 / 18, 12);
+    expect(timeOver({ msMedian: 9 }, { msMedian: 3 })).toBe(3); // neither retimed
   });
   it('the plan retimes the plaza light sweep and 1280x720, and there the head and the peers only', () => {
     const groups = makePlan('full', 'chromium').groups;
