@@ -16,15 +16,35 @@ const TIMING = ['ms', 'cpuMs', 'warmupFrames', 'warmupMs', 'gpuMsByPass', 'gpuPa
 /**
  * A method timed in two pages (bench/plan.mjs retimed): the first page's result (it alone
  * measured lists, counts and image) with the timing of whichever page had the lower median
- * frame, and `timedPages` saying both medians and which was kept. A failed second page keeps the
- * first's timing and says why.
+ * frame, and `timedPages` saying both pages' median frame and CPU ms and which page was kept. A
+ * failed second page keeps the first's timing and says why. The pages name the method they
+ * timed (bench/pages/group.js): a second page of another method is an error, not a faster page.
  * @param {any} first @param {any} second
  */
 export function fasterPage(first, second) {
+  if (!second.failed && second.method !== first.method) throw new Error(`fasterPage: the second page timed ${second.method}, the first ${first.method}`);
   const m1 = quantile(first.ms || [], 0.5), m2 = second.failed ? null : quantile(second.ms || [], 0.5);
+  const cpu = [quantile(first.cpuMs || [], 0.5), second.failed ? null : quantile(second.cpuMs || [], 0.5)];
   const useSecond = m1 !== null && m2 !== null && m2 < m1;
-  /** @type {any} */ const out = { ...first, timedPages: { msMedian: [m1, m2], kept: useSecond ? 2 : 1, ...(second.failed ? { secondFailed: second.failed } : {}) } };
+  /** @type {any} */ const out = { ...first, timedPages: { msMedian: [m1, m2], cpuMsMedian: cpu, kept: useSecond ? 2 : 1, ...(second.failed ? { secondFailed: second.failed } : {}) } };
   if (useSecond) for (const k of TIMING) out[k] = second[k] ?? null;
+  if (second.consoleErrors?.length) out.consoleErrors = [...(first.consoleErrors || []), ...second.consoleErrors];
+  return out;
+}
+
+/**
+ * A group's results after its second page: methods[again[j]] merged with the second page's
+ * result j (fasterPage); a failed second page fails every retimed row's second page alike.
+ * Returns a new array; rows not retimed are passed through.
+ * @param {any[]} methods the first page's results, one per case @param {number[]} again the cases timed again, in the second page's order
+ * @param {{failed?: string, methods?: any[], consoleErrors?: string[]}} second what the second page returned
+ */
+export function mergeSecondPage(methods, again, second) {
+  const out = [...methods];
+  again.forEach((k, j) => {
+    const r = second.failed ? { failed: second.failed } : second.methods?.[j] || { failed: 'no result' };
+    out[k] = fasterPage(methods[k], { ...r, consoleErrors: second.consoleErrors });
+  });
   return out;
 }
 

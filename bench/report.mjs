@@ -11,12 +11,15 @@ const TUNED_CASE = (/** @type {any} */ c) => c.method === 'gpu-clustered' && c.v
 const ok = (/** @type {any} */ c) => c && !c.failed && c.msMedian != null;
 /** The median of a case's first page (where it was timed beside every method of its group). @param {any} c */
 const firstPage = (c) => c.timedPages?.msMedian?.[0] ?? c.msMedian;
+/** Was the case timed in two pages that both gave frames (plan.mjs retimed)? @param {any} c */
+const twoPages = (c) => c.timedPages?.msMedian?.[1] != null;
 /**
  * Case c's time over base's, like with like: the kept medians where both were timed in two pages
- * (plan.mjs retimed), else the first page's, where the rows timed once ran beside the other.
+ * (each its faster page, which need not be the same page for both), else the first page's, where
+ * the rows timed once ran beside the other.
  * @param {any} c @param {any} base
  */
-export const timeOver = (c, base) => (c.timedPages && base.timedPages ? c.msMedian / base.msMedian : firstPage(c) / firstPage(base));
+export const timeOver = (c, base) => (twoPages(c) && twoPages(base) ? c.msMedian / base.msMedian : firstPage(c) / firstPage(base));
 const f = (/** @type {number | null | undefined} */ v, d = 1) => (v == null || !Number.isFinite(v) ? '-' : v.toFixed(d));
 const ms = (/** @type {any} */ v) => (v == null ? '-' : v >= 1000 ? `${(v / 1000).toFixed(2)} s` : `${v.toFixed(0)} ms`);
 const epsName = (/** @type {number | null} */ e) => (e ? `1/${Math.round(1 / e)}` : 'scene');
@@ -65,7 +68,7 @@ export function summarize(r) {
     return { perHalving: g, geometricMean: g.length ? Math.exp(g.reduce((s, x) => s + Math.log(x), 0) / g.length) : null };
   };
   const cpu = cases.filter((/** @type {any} */ c) => HEAD(c) && ok(c) && c.tag === 'lights' && c.scene === 'plaza').sort((/** @type {any} */ a, /** @type {any} */ b) => a.lights - b.lights)
-    .map((/** @type {any} */ c) => ({ lights: c.lights, cpuMsPerFrame: c.cpuMsPerFrame }));
+    .map((/** @type {any} */ c) => ({ lights: c.lights, cpuMsPerFrame: c.cpuMsPerFrame, page: c.timedPages?.kept ?? null }));
   const cpuVals = cpu.map((/** @type {any} */ x) => x.cpuMsPerFrame);
   // Light LOD skips lights on purpose (opt-in): its misses are its error, reported in its rows, not culling misses.
   const withCulling = cases.filter((/** @type {any} */ c) => c.culling && !c.variant?.lodPixels);
@@ -140,7 +143,9 @@ function threeRows(cases) {
     const adapter = at(g, (c) => c.method === 'three-ours' && !c.variant), restore = at(g, (c) => c.method === 'three-ours' && c.variant?.state === 'restore');
     const ours = at(g, HEAD), forward = at(g, (c) => c.method === 'three');
     const row = (/** @type {any} */ c) => (ok(c) ? { ms: c.msMedian, cpuMs: c.cpuMsPerFrame } : c ? { failed: c.failed || c.skip || 'no time' } : null);
-    return { group: g, tag: adapter?.tag, lights: adapter?.lights, width: adapter?.width, height: adapter?.height, adapter: row(adapter), ours: row(ours), threeForward: row(forward), stateRestore: row(restore), maxAbs: adapter?.error?.maxAbs ?? null };
+    // Ours beside the rows timed once: its first page (where they ran), not its kept one.
+    const first = (/** @type {any} */ c) => (ok(c) && c.timedPages ? { ms: firstPage(c), cpuMs: c.timedPages.cpuMsMedian?.[0] ?? c.cpuMsPerFrame } : row(c));
+    return { group: g, tag: adapter?.tag, lights: adapter?.lights, width: adapter?.width, height: adapter?.height, adapter: row(adapter), ours: first(ours), threeForward: row(forward), stateRestore: row(restore), maxAbs: adapter?.error?.maxAbs ?? null };
   });
 }
 
@@ -181,8 +186,9 @@ export function label(c) {
 export function markdown(r) {
   const s = r.summary, t = s.targets, L = [];
   L.push(`Made by \`${r.command}\` on ${r.date.slice(0, 10)} at commit \`${r.commit.slice(0, 12)}\` (library: ${r.library || 'working tree'}), ${r.browser}, renderer **${r.renderer}** (software), ${r.machine}, in ${(r.durationS / 60).toFixed(1)} min.`);
+  if (r.summaryRewritten) L.push(`Summary, tables and plots recomputed from these cases by \`${r.summaryRewritten.by}\` on ${r.summaryRewritten.date.slice(0, 10)} at commit \`${r.summaryRewritten.commit.slice(0, 12)}\` (the cases themselves are the run's).`);
   for (const m of r.merged || []) L.push(`Groups ${m.groups.map((/** @type {string} */ g) => `\`${g}\``).join(', ')} re-measured by \`${m.command} --merge\` on ${m.date.slice(0, 10)} at commit \`${m.commit.slice(0, 12)}\` (${m.browser}, ${(m.durationS / 60).toFixed(1)} min).`);
-  L.push(`Every number below is a median of timed frames (each ended by a 1-pixel readPixels) at the resolution in its row; the methods of one scene, light count, cut-off and size ran in one page, each in its own WebGL context, interleaved frame by frame (A B C A B C ...). ${r.cases.some((/** @type {any} */ c) => c.timedPages) ? `In the groups that retime (the plaza light sweep and 1280x720 in a full run) the head and the peers were timed again in a second page of their own, and each row keeps its faster page (the case's \`timedPages\` in latest.json has both medians; a ratio between two such rows takes the kept medians, a ratio with a row timed once the first page's, beside which it ran): in SwiftShader about one compiled program in four runs slower for its whole life, by chance (docs/benchmark.md, "Noise between instances"). ` : ''}Software rendering makes absolute times meaningless: read the ratios.`, '');
+  L.push(`Every number below is a median of timed frames (each ended by a 1-pixel readPixels) at the resolution in its row; the methods of one scene, light count, cut-off and size ran in one page, each in its own WebGL context, interleaved frame by frame (A B C A B C ...). ${r.cases.some((/** @type {any} */ c) => c.timedPages) ? `In the groups that retime (the plaza light sweep and 1280x720 in a full run) the head and the peers were timed again in a second page of their own, and each row keeps its faster page (the case's \`timedPages\` in latest.json has both medians; a ratio between two such rows takes the kept medians, which may come from different pages, a ratio with a row timed once the first page's, beside which it ran). Why: in SwiftShader about one compiled program in four runs slower for its whole life, by chance; in llvmpipe the second page, beside fewer contexts, ran some rows faster than the first (docs/benchmark.md, "Noise between instances"). ` : ''}Software rendering makes absolute times meaningless: read the ratios.`, '');
   L.push('| target | measured | met |', '|---|---|---|');
   if (t.bruteForce20x) L.push(`| ours >= 20x faster than brute force (${t.bruteForce20x.at}) | ${f(t.bruteForce20x.ratio)}x | ${t.bruteForce20x.met ? 'yes' : t.bruteForce20x.met === false ? '**no**' : 'not measured'} |`);
   for (const e of t.fasterThanEngines) {
@@ -190,7 +196,7 @@ export function markdown(r) {
     const met = (/** @type {boolean | null} */ m) => (m ? 'yes' : m === false ? '**no**' : '-');
     L.push(`| ours at most 0.8x the time of ${e.engine} (its time / ours per light count, >= 1.25 meets it; in brackets / ours with the general chunk, one fixed program) | ${rs || 'not measured'}${e.notRun.length ? `; not run at ${e.notRun.map((/** @type {any} */ x) => x.lights).join(', ')}` : ''} | ${met(e.met)}${e.metTuned != null ? ` (${met(e.metTuned)})` : ''} |`);
   }
-  L.push(`| CPU ms per frame flat in light count (ours, unchanged lights) | ${t.cpuFlat.perLights.map((/** @type {any} */ x) => `${x.lights}: ${f(x.cpuMsPerFrame)}`).join(', ')} ms; max/min ${f(t.cpuFlat.maxOverMin, 2)} | ${t.cpuFlat.maxOverMin == null ? '-' : t.cpuFlat.maxOverMin < 2 ? 'yes' : '**no**'} |`);
+  L.push(`| CPU ms per frame flat in light count (ours, unchanged lights) | ${t.cpuFlat.perLights.map((/** @type {any} */ x) => `${x.lights}: ${f(x.cpuMsPerFrame)}${x.page ? ` (page ${x.page})` : ''}`).join(', ')} ms; max/min ${f(t.cpuFlat.maxOverMin, 2)} | ${t.cpuFlat.maxOverMin == null ? '-' : t.cpuFlat.maxOverMin < 2 ? 'yes' : '**no**'} |`);
   L.push(`| zero false negatives | ${t.zeroFalseNegatives.falseNegatives} in ${t.zeroFalseNegatives.cases} cases | ${t.zeroFalseNegatives.met ? 'yes' : '**no**'} |`);
   const yes = (/** @type {boolean | null | undefined} */ m) => (m ? 'yes' : m === false ? '**no**' : 'not measured');
   if (t.fpPlaza) L.push(`| lights evaluated / reaching per fragment <= 1.6 (plaza, ${t.fpPlaza.lights} lights) | ${f(t.fpPlaza.ratio, 2)} | ${yes(t.fpPlaza.met)} |`);

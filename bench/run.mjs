@@ -10,7 +10,7 @@ import path from 'node:path';
 import { launch } from './browser.mjs';
 import { caseSeconds, clock } from './estimate.mjs';
 import { makePlan, retimed } from './plan.mjs';
-import { ENGINE_VERSIONS, fasterPage, makeRecord, validateResults } from './record.mjs';
+import { ENGINE_VERSIONS, makeRecord, mergeSecondPage, validateResults } from './record.mjs';
 import { consoleTable, label, markdown, summarize } from './report.mjs';
 import { buildPages, librarySnapshot, ROOT, serve } from './serve.mjs';
 import { timeVsError, timeVsLights } from './svg.mjs';
@@ -99,7 +99,7 @@ export async function runBench(o) {
       /** @param {number[]} at the group's case of each of the page's methods @param {string} what the measure step */
       const pageLog = (at, what) => (/** @type {string} */ line) => {
         const m = /^(setup|measure) (\d+)(?: (.*))?$/.exec(line);
-        if (!m) console.log(line === 'timing' ? `  timing ${at.length} method(s) interleaved (~${clock(est[gi] * scale)} for this group)` : `  ${line}`);
+        if (!m) console.log(line === 'timing' ? `  timing ${at.length} method(s) interleaved${at.length === g.cases.length ? ` (~${clock(est[gi] * scale)} for this group)` : ' (second page)'}` : `  ${line}`);
         else if (m[1] === 'setup' && !m[3]) console.log(`${caseName(at[+m[2]])}: setting up`);
         else if (m[1] === 'setup' && m[3] !== 'done') console.log(`${caseName(at[+m[2]])}: ${m[3]}`);
         else if (m[1] === 'measure') console.log(`${caseName(at[+m[2]])}: ${what}`);
@@ -112,9 +112,9 @@ export async function runBench(o) {
       /** @type {number[]} */ const again = g.retime && !r.failed ? g.cases.flatMap((/** @type {any} */ c, /** @type {number} */ k) => (retimed(c) && r.methods[k] && !r.methods[k].failed ? [k] : [])) : [];
       if (again.length) {
         console.log(`  the head and the peers again, in a second page (timing only; each keeps its faster page)`);
-        const r2 = await browser.runGroup(server.url, { reference: null, methods: again.map((/** @type {number} */ k) => cfg.methods[k]), protocol: plan.protocol, measure: { image: false, counting: false } }, timeout, pageLog(again, 'GPU times (second page)'));
+        const r2 = await browser.runGroup(server.url, { reference: null, methods: again.map((/** @type {number} */ k) => cfg.methods[k]), protocol: plan.protocol, measure: { image: false, counting: false } }, timeout, pageLog(again, 'timing done (second page)'));
         await relaunch(r2);
-        again.forEach((/** @type {number} */ k, /** @type {number} */ j) => { r.methods[k] = fasterPage(r.methods[k], r2.failed ? { failed: r2.failed } : r2.methods[j] || { failed: 'no result' }); });
+        r.methods = mergeSecondPage(r.methods, again, r2);
       }
       const took = (Date.now() - ts) / 1000;
       spent += took; spentEst += est[gi];
@@ -175,6 +175,7 @@ function mergeInto(result, file) {
   for (const k of Object.keys(result)) delete result[k];
   Object.assign(result, keep);
   delete result.summary;
+  delete result.summaryRewritten; // the merged file's summary is this run's code's
 }
 
 if (import.meta.url === `file://${process.argv[1]}`) {

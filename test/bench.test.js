@@ -14,7 +14,7 @@ import { selectGroups } from '../bench/run.mjs';
 import { spatialOrder } from '../bench/pages/scene.js';
 import { plazaLights } from '../scenes/plaza.js';
 import { forwardFragment } from '../scenes/renderer.js';
-import { fasterPage, quantile, validateResults } from '../bench/record.mjs';
+import { fasterPage, mergeSecondPage, quantile, validateResults } from '../bench/record.mjs';
 import { timeOver } from '../bench/report.mjs';
 
 const ROOT = fileURLToPath(new URL('..', import.meta.url));
@@ -49,6 +49,9 @@ describe('bench (tiny run, Chromium)', () => {
       expect(p.msMedian.every((/** @type {number} */ x) => x > 0), c.method).toBe(true);
       expect(c.msMedian, c.method).toBe(p.msMedian[p.kept - 1]);
       expect(c.msMedian, c.method).toBe(Math.min(...p.msMedian));
+      expect(p.cpuMsMedian.every((/** @type {number} */ x) => x >= 0), c.method).toBe(true);
+      // (each page names the method it timed: a second page merged into another row would have
+      // failed the run, bench/record.mjs fasterPage)
     }
     expect(res.cases.filter((/** @type {any} */ c) => c.timedPages).map((/** @type {any} */ c) => c.method).sort()).toEqual(['babylon', 'gpu-clustered', 'playcanvas', 'playcanvas-isq']);
     // The pass split variant times every pass and the forward draw between gl.finish() brackets,
@@ -74,14 +77,14 @@ describe('bench (tiny run, Chromium)', () => {
 });
 
 describe('a method timed in two pages (bench/record.mjs fasterPage)', () => {
-  const page = (/** @type {number[]} */ ms, /** @type {number} */ gpu) => ({ ms, cpuMs: ms.map((x) => x / 10), warmupFrames: 3, gpuMsByPass: { forward: gpu }, culling: { falseNegatives: 0 } });
+  const page = (/** @type {number[]} */ ms, /** @type {number} */ gpu, method = 'gpu-clustered') => ({ method, ms, cpuMs: ms.map((x) => x / 10), warmupFrames: 3, gpuMsByPass: { forward: gpu }, culling: { falseNegatives: 0 } });
   it('keeps the timing of the page with the lower median and the first page\'s measurements', () => {
     const first = { ...page([12, 10, 11], 7), error: { maxAbs: 0.1 } }, second = page([9, 8, 30], 5);
     const r = fasterPage(first, second);
     expect(r.ms).toEqual([9, 8, 30]);
     expect(r.gpuMsByPass).toEqual({ forward: 5 });
     expect(r.error).toEqual({ maxAbs: 0.1 }); // measured in the first page only
-    expect(r.timedPages).toEqual({ msMedian: [11, 9], kept: 2 });
+    expect(r.timedPages).toEqual({ msMedian: [11, 9], cpuMsMedian: [1.1, 0.9], kept: 2 });
     expect(quantile(r.ms, 0.5)).toBe(9);
     const same = fasterPage(first, page([11, 11, 11], 9)); // a tie keeps the first
     expect(same.ms).toEqual(first.ms);
@@ -91,7 +94,22 @@ describe('a method timed in two pages (bench/record.mjs fasterPage)', () => {
     const first = page([12, 10, 11], 7);
     const r = fasterPage(first, { failed: 'Error: context lost' });
     expect(r.ms).toBe(first.ms);
-    expect(r.timedPages).toEqual({ msMedian: [11, null], kept: 1, secondFailed: 'Error: context lost' });
+    expect(r.timedPages).toEqual({ msMedian: [11, null], cpuMsMedian: [1.1, null], kept: 1, secondFailed: 'Error: context lost' });
+  });
+  it('merges the second page into the cases it timed, in its order, and refuses another method\'s page', () => {
+    const first = [page([10], 1, 'gpu-clustered'), page([30], 2, 'brute-force'), page([14], 3, 'playcanvas'), page([20], 4, 'babylon')];
+    const second = { methods: [page([9], 5, 'gpu-clustered'), page([15], 6, 'playcanvas'), page([19], 7, 'babylon')], consoleErrors: ['warning X'] };
+    const m = mergeSecondPage(first, [0, 2, 3], second);
+    expect(m.map((x) => x.timedPages?.kept ?? null)).toEqual([2, null, 1, 2]);
+    expect(m.map((x) => x.ms[0])).toEqual([9, 30, 14, 19]);
+    expect(m[2].timedPages.msMedian).toEqual([14, 15]);
+    expect(m[1]).toBe(first[1]); // timed once: untouched
+    expect(m[0].consoleErrors).toEqual(['warning X']); // the second page's console is kept too
+    expect(first[0].timedPages).toBeUndefined(); // the input is not changed
+    const failed = mergeSecondPage(first, [0, 2], { failed: 'Error: page crashed' });
+    expect(failed.map((x) => x.timedPages?.secondFailed ?? null)).toEqual(['Error: page crashed', null, 'Error: page crashed', null]);
+    expect(failed[0].ms).toEqual([10]);
+    expect(() => mergeSecondPage(first, [2, 0], second)).toThrow(/fasterPage: the second page timed gpu-clustered, the first playcanvas/);
   });
   it('ratios take like with like: kept medians between two retimed rows, first pages with a row timed once', () => {
     const head = { msMedian: 10, timedPages: { msMedian: [12, 10], kept: 2 } };
@@ -101,6 +119,9 @@ describe('a method timed in two pages (bench/record.mjs fasterPage)', () => {
     expect(timeOver(once, head)).toBeCloseTo(1.5, 12);
     expect(timeOver(peer, once)).toBeCloseTo(14 / 18, 12);
     expect(timeOver({ msMedian: 9 }, { msMedian: 3 })).toBe(3); // neither retimed
+    // A row whose second page failed was timed once: against it, first pages.
+    expect(timeOver(peer, { msMedian: 12, timedPages: { msMedian: [12, null], kept: 1, secondFailed: 'x' } })).toBeCloseTo(14 / 12, 12);
+    expect(timeOver({ msMedian: 13, timedPages: { msMedian: [13, null], kept: 1 } }, head)).toBeCloseTo(13 / 12, 12);
   });
   it('the plan retimes the plaza light sweep and 1280x720, and there the head and the peers only', () => {
     const groups = makePlan('full', 'chromium').groups;

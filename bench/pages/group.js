@@ -50,7 +50,7 @@ async function runGroup(g) {
       try { measured = await m.measure(ref, { image: g.measure.image, counting: g.measure.counting && g.methods[k].page === 'ours' }); } catch (e) { measured = { measureFailed: failure(e).failed }; }
     }
     try { m.dispose(); } catch { /* a failed engine may not dispose cleanly; its context goes with the page */ }
-    results[k] = { ...m.facts, ...timing[j], ...measured, ...(g.measure.calls ? { glCalls: callsOf(m.context) } : {}) };
+    results[k] = { method: g.methods[k].method, ...m.facts, ...timing[j], ...measured, ...(g.measure.calls ? { glCalls: callsOf(m.context) } : {}) };
     info ||= m.facts.info;
   }
   return { info, reference, methods: results };
