@@ -120,7 +120,16 @@ function group(g, m) {
  * @param {{method: string, grid?: {name?: string} | null, variant?: any}} c a planned case
  */
 export function retimed(c) {
-  return (c.method === 'gpu-clustered' && c.grid?.name === 'head' && !c.variant) || ['babylon', 'playcanvas', PLAYCANVAS_ISQ].includes(c.method);
+  return isHead(c) || ['babylon', 'playcanvas', PLAYCANVAS_ISQ].includes(c.method);
+}
+
+/**
+ * Is the case ours as every ratio quotes it: the defaults, with the depth pre-pass (GRIDS.head),
+ * no variant?
+ * @param {{method: string, grid?: {name?: string} | null, variant?: any}} c
+ */
+export function isHead(c) {
+  return c.method === 'gpu-clustered' && c.grid?.name === 'head' && !c.variant;
 }
 
 /** The three.js adapter's method: three.js's renderer and material, the module's lists (bench/pages/threeOurs.js). */

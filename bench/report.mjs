@@ -2,10 +2,7 @@
 // culler and each other engine), the cut-off sweep's growth per halving of eps, CPU time against
 // light count, false negatives; and the Markdown/console tables that show them.
 
-import { PASS_SPLIT } from './plan.mjs';
-
-/** Ours as every ratio quotes it: the defaults, with the depth pre-pass (plan.mjs GRIDS.head). */
-const HEAD = (/** @type {any} */ c) => c.method === 'gpu-clustered' && c.grid?.name === 'head' && !c.variant;
+import { isHead as HEAD, PASS_SPLIT } from './plan.mjs';
 /** Ours with the general chunk as well (plan.mjs TUNED). */
 const TUNED_CASE = (/** @type {any} */ c) => c.method === 'gpu-clustered' && c.variant?.name === 'general chunk';
 const ok = (/** @type {any} */ c) => c && !c.failed && c.msMedian != null;

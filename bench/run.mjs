@@ -122,7 +122,8 @@ export async function runBench(o) {
       if (r.reference?.failed) refNotes.set(g.key, `the reference failed: ${r.reference.failed}`);
       g.cases.forEach((/** @type {any} */ c, /** @type {number} */ k) => {
         const m = r.failed ? { failed: `group failed: ${r.failed}` } : r.methods[k] || { failed: 'no result' };
-        results.set(c.id, { ...m, consoleErrors: r.consoleErrors });
+        // The group page's console, and a second page's where the row was timed again (fasterPage).
+        results.set(c.id, { ...m, consoleErrors: [...(r.consoleErrors || []), ...(m.consoleErrors || [])] });
         const med = m.ms?.length ? [...m.ms].sort((a, b) => a - b)[m.ms.length >> 1] : null;
         const pages = m.timedPages ? ` (pages ${m.timedPages.msMedian.map((/** @type {number | null} */ x) => (x === null ? 'failed' : x.toFixed(1))).join(' / ')} ms: page ${m.timedPages.kept} kept)` : '';
         console.log(`${caseName(k)}: ${m.failed ? `FAILED (${m.failed})` : `${med >= 1000 ? `${(med / 1000).toFixed(2)} s` : `${med.toFixed(0)} ms`}/frame, median of ${m.ms.length}${pages}`}`);
