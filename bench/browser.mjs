@@ -7,7 +7,7 @@ import { chromiumArgs } from '../test/engines/drivers/chromiumArgs.js';
 
 /**
  * @param {'chromium' | 'firefox'} name
- * @returns {Promise<{name: string, version: string, runGroup: (url: string, group: any, timeoutMs: number, onLog: (s: string) => void) => Promise<any>, close: () => Promise<void>}>}
+ * @returns {Promise<{name: string, version: string, runGroup: (url: string, group: any, timeoutMs: number, onLog: (s: string) => void) => Promise<any>, evaluateIn: (html: string, fn: (arg: any) => any, arg: any) => Promise<any>, close: () => Promise<void>}>}
  */
 export async function launch(name) {
   /** @type {{display: string, stop: () => Promise<void>} | null} */ let display = null;
@@ -57,6 +57,18 @@ export async function launch(name) {
         clearTimeout(timer);
         await context.close().catch(() => {});
       }
+    },
+    /**
+     * Run `fn(arg)` in a fresh page whose body is `html` (bench/probe.mjs: self-contained pages, no server).
+     * @param {string} html @param {(arg: any) => any} fn @param {any} arg
+     */
+    async evaluateIn(html, fn, arg) {
+      const context = await browser.newContext({ viewport: { width: 640, height: 360 }, deviceScaleFactor: 1 });
+      try {
+        const page = await context.newPage();
+        await page.setContent(html);
+        return await page.evaluate(fn, arg);
+      } finally { await context.close().catch(() => {}); }
     },
     async close() { await browser.close().catch(() => {}); await display?.stop(); },
   };

@@ -14,7 +14,9 @@
 //                                variants, which every configuration uses otherwise), "prepass": true/false (the depth pre-pass),
 //                                "order": "spatial" (the scene's lights re-indexed along a Z-order curve, as an application
 //                                would: beside "lightOrder": "given" it shows what the module's own spatial order
-//                                gives; "scene", the default, keeps the scene's indices)
+//                                gives; "scene", the default, keeps the scene's indices), "earlyDepth": true (the
+//                                depth drawn into the canvas too, the forward pass on top of it with LEQUAL and no
+//                                depth writes: what a renderer with an early depth test saves, bench/probe.mjs)
 //   --frames N                   timed frames per configuration (default 12)
 //   --counts                     also count lights evaluated / reaching per fragment (slow at high counts)
 //   --calls                      also the wall time of every WebGL call in the timed frames (warm-up included),
@@ -28,6 +30,7 @@
 //                                not at high light counts: the first timed frame can run before the
 //                                automatic capacity has grown, with shorter records and a cheaper compaction)
 import { launch } from './browser.mjs';
+import { quantile } from './record.mjs';
 import { buildPages, serve } from './serve.mjs';
 
 /** Methods --peer may add (bench/plan.mjs's engines and brute force). */
@@ -36,7 +39,7 @@ const PEERS = ['babylon', 'playcanvas', 'playcanvas-isq', 'three', 'brute-force'
 /** Light orders a configuration may ask for (bench/pages/scene.js spatialOrder). */
 const ORDERS = ['scene', 'spatial'];
 /** Configuration keys the bench page takes; the others go to the library (which rejects unknown ones). */
-const PAGE_KEYS = ['general', 'prepass', 'order'];
+const PAGE_KEYS = ['general', 'prepass', 'order', 'earlyDepth'];
 
 /** @param {string[]} argv */
 function parseArgs(argv) {
@@ -63,6 +66,7 @@ function parseArgs(argv) {
       const s = next(), k = s.indexOf('=');
       const c = { name: k > 0 ? s.slice(0, k) : s, options: k > 0 ? JSON.parse(s.slice(k + 1)) : {} };
       if (c.options.order !== undefined && !ORDERS.includes(c.options.order)) throw new Error(`--config ${c.name}: order=${JSON.stringify(c.options.order)}, must be one of ${ORDERS.join(', ')}`);
+      if (c.options.earlyDepth !== undefined && typeof c.options.earlyDepth !== 'boolean') throw new Error(`--config ${c.name}: earlyDepth=${JSON.stringify(c.options.earlyDepth)}, must be true or false`);
       o.configs.push(c);
     } else throw new Error(`unknown argument ${a} (see the top of bench/profile.mjs)`);
   }
@@ -71,7 +75,7 @@ function parseArgs(argv) {
 }
 
 const fmt = (/** @type {number | null | undefined} */ v) => (v == null ? '-' : v >= 100 ? v.toFixed(0) : v.toFixed(1));
-const median = (/** @type {number[]} */ a) => (a.length ? [...a].sort((x, y) => x - y)[a.length >> 1] : null);
+const median = (/** @type {number[]} */ a) => quantile(a, 0.5); // as the benchmark's records (bench/record.mjs)
 
 async function main() {
   const o = parseArgs(process.argv.slice(2));
@@ -85,7 +89,7 @@ async function main() {
       page: 'ours', scene: o.scene, method: 'gpu-clustered', lights: o.lights, width: o.width, height: o.height, eps: o.eps,
       tileSize: undefined, slices: undefined, sliceNear: undefined, capacity: undefined, maskFormat: 'auto',
       variant: c.options.general ? { name: 'general', general: true } : null, options: Object.fromEntries(Object.entries(c.options).filter(([k]) => !PAGE_KEYS.includes(k))),
-      prepass: c.options.prepass, order: c.options.order,
+      prepass: c.options.prepass, order: c.options.order, earlyDepth: c.options.earlyDepth,
       batch, profile: o.cpu ? false : o.min ? 'min' : true, checkBuckets: false,
     }));
     // Peers in the same page, interleaved with our configurations as in the benchmark (never bracketed).

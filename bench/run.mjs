@@ -10,7 +10,7 @@ import path from 'node:path';
 import { launch } from './browser.mjs';
 import { caseSeconds, clock } from './estimate.mjs';
 import { makePlan, retimed } from './plan.mjs';
-import { ENGINE_VERSIONS, makeRecord, mergeSecondPage, validateResults } from './record.mjs';
+import { ENGINE_VERSIONS, makeRecord, mergeSecondPage, quantile, validateResults } from './record.mjs';
 import { consoleTable, label, markdown, summarize } from './report.mjs';
 import { buildPages, librarySnapshot, ROOT, serve } from './serve.mjs';
 import { timeVsError, timeVsLights } from './svg.mjs';
@@ -124,7 +124,7 @@ export async function runBench(o) {
         const m = r.failed ? { failed: `group failed: ${r.failed}` } : r.methods[k] || { failed: 'no result' };
         // The group page's console, and a second page's where the row was timed again (fasterPage).
         results.set(c.id, { ...m, consoleErrors: [...(r.consoleErrors || []), ...(m.consoleErrors || [])] });
-        const med = m.ms?.length ? [...m.ms].sort((a, b) => a - b)[m.ms.length >> 1] : null;
+        const med = /** @type {number} */ (m.ms?.length ? quantile(m.ms, 0.5) : null); // the record's median (msMedian); printed only when timed
         const pages = m.timedPages ? ` (pages ${m.timedPages.msMedian.map((/** @type {number | null} */ x) => (x === null ? 'failed' : x.toFixed(1))).join(' / ')} ms: page ${m.timedPages.kept} kept)` : '';
         console.log(`${caseName(k)}: ${m.failed ? `FAILED (${m.failed})` : `${med >= 1000 ? `${(med / 1000).toFixed(2)} s` : `${med.toFixed(0)} ms`}/frame, median of ${m.ms.length}${pages}`}`);
       });

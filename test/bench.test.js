@@ -9,6 +9,7 @@ import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { describe, expect, it } from 'vitest';
 import { makePlan, PASS_SPLIT, retimed, SKIP_ITEMS } from '../bench/plan.mjs';
+import { ownCosts, parseArgs as probeArgs } from '../bench/probe.mjs';
 import { parseArgs as profileArgs } from '../bench/profile.mjs';
 import { selectGroups } from '../bench/run.mjs';
 import { spatialOrder } from '../bench/pages/scene.js';
@@ -149,6 +150,27 @@ describe('bench command lines', () => {
     const o = profileArgs(['--config', 'a={"order":"spatial","prepass":true}', '--config', 'b={"order":"scene"}']);
     expect(o.configs.map((c) => c.options.order)).toEqual(['spatial', 'scene']);
     expect(() => profileArgs(['--config', 'c={"order":"morton"}'])).toThrow(/--config c: order="morton", must be one of scene, spatial/);
+  });
+  it('profile --config takes "earlyDepth" true or false and rejects anything else by name', () => {
+    expect(profileArgs(['--config', 'e={"prepass":true,"earlyDepth":true}']).configs[0].options.earlyDepth).toBe(true);
+    expect(() => profileArgs(['--config', 'e={"earlyDepth":"yes"}'])).toThrow(/--config e: earlyDepth="yes", must be true or false/);
+  });
+  it('probe takes a browser and whole counts, naming a bad value', () => {
+    expect(probeArgs([])).toEqual({ browser: 'chromium', frames: 15, statements: 60 });
+    expect(probeArgs(['--browser', 'firefox', '--frames', '30', '--statements', '8'])).toEqual({ browser: 'firefox', frames: 30, statements: 8 });
+    expect(() => probeArgs(['--browser', 'safari'])).toThrow(/--browser safari: must be one of chromium, firefox/);
+    expect(() => probeArgs(['--frames', '0'])).toThrow(/--frames 0: must be a whole number of at least 1/);
+    expect(() => probeArgs(['--statements', '2.5'])).toThrow(/--statements 2.5: must be a whole number of at least 1/);
+    expect(() => probeArgs(['--fast'])).toThrow(/unknown argument --fast/);
+  });
+  it('probe costs are each timed draw less its frame without it (the occluder\'s frame for occluded)', () => {
+    const m = { empty: 0.3, cheap: 0.5, occluder: 0.6, shaded: 7.5, occluded: 0.7, untaken: 9.5, half: 8.5, zeroTrip: 7.7 };
+    const c = ownCosts(m);
+    expect(c.shaded).toBeCloseTo(7.0, 12);
+    expect(c.occluded).toBeCloseTo(0.1, 12);
+    expect(c.untaken).toBeCloseTo(9.0, 12);
+    expect(c.half).toBeCloseTo(8.0, 12);
+    expect(c.zeroTrip).toBeCloseTo(7.2, 12);
   });
   it('spatialOrder re-indexes the same lights, neighbours in space near in index', () => {
     const lights = plazaLights(4096);

@@ -22,6 +22,7 @@ import { cameraMatrices, sceneDef, spatialOrder } from './scene.js';
  * @property {number} batch lights per draw in the measurement passes
  * @property {boolean} [checkBuckets] also count reaching lights by a loop over all lights and compare
  * @property {Record<string, any>} [options] library options that override the grid's (bench/profile.mjs experiments)
+ * @property {boolean} [earlyDepth] also draw the depth into the canvas and shade with LEQUAL, no depth writes (bench/profile.mjs)
  * @property {'scene' | 'spatial'} [order] the lights' indices: the scene's, or re-indexed in spatial order (scene.js spatialOrder; bench/profile.mjs)
  * @property {boolean | 'only'} [prepass] run the module's depth pre-pass and give update() its depth (default: when the variant or options ask for depth culling)
  * @property {boolean | 'min'} [profile] time every pass and the forward draw between full syncs (any browser; perturbing);
@@ -100,7 +101,11 @@ export async function createOurs(cfg) {
     gl.clearColor(0, 0, 0, 1);
     gl.enable(gl.DEPTH_TEST);
     gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+    // earlyDepth: the application draws the depth into its own framebuffer too and shades on top
+    // of it (LEQUAL, no depth writes), so a renderer with an early depth test skips what is hidden.
+    if (cfg.earlyDepth) { renderer.drawDepth(f.viewProj)(gl); gl.depthFunc(gl.LEQUAL); gl.depthMask(false); }
     forward.time(() => renderer.draw(f));
+    if (cfg.earlyDepth) { gl.depthFunc(gl.LESS); gl.depthMask(true); }
   };
 
   // Brute force builds no lists: one update() uploads the lights, then frames are draws only.
